@@ -99,3 +99,43 @@ TEST_CASE("field robots keep out of their own goal area while the keeper clears 
   }
   CHECK(cleared);
 }
+
+namespace {
+
+// Angle (rad) at `from` between the directions to a and b.
+double angleBetween(sim::Vec2 from, sim::Vec2 a, sim::Vec2 b) {
+  return std::abs(sim::wrapAngle(sim::angleOf(a - from) - sim::angleOf(b - from)));
+}
+
+}  // namespace
+
+TEST_CASE("the goalkeeper leaves equal gaps to both posts for a ball at an angle") {
+  const sim::Vec2 ball{-0.40, 0.25};
+  Behaviours b;
+  b.act(testing::observation(ball, {{{-0.70, -0.10}, {0.0, -0.45}, {0.2, -0.45}}}),
+        {R::Goalkeeper, R::Assistant, R::Assistant});
+  REQUIRE(b.targets()[0]);
+  const sim::Vec2 keeper = *b.targets()[0];
+  const double half = testing::robotModel().size / 2;
+  const sim::Vec2 near_post{-0.75, 0.20}, far_post{-0.75, -0.20};
+  const double near_gap = angleBetween(ball, near_post, keeper + sim::Vec2{0.0, half});
+  const double far_gap = angleBetween(ball, keeper - sim::Vec2{0.0, half}, far_post);
+  CHECK(keeper.x == Approx(-0.70));
+  CHECK(near_gap == Approx(far_gap).margin(0.03));
+  CHECK(near_gap > 0.2);  // it does not hug the near post and open the far side
+}
+
+TEST_CASE("the goalkeeper blocks a slow ball an attacker holds in its area") {
+  const sim::Vec2 ball{-0.62, 0.33};
+  sim::Observation o = testing::observation(ball, {{{-0.70, 0.10}, {0.0, -0.45}, {0.2, -0.45}}});
+  o.opponents[0].pose = {{-0.55, 0.36}, sim::kPi};
+  Behaviours b;
+  b.act(o, {R::Goalkeeper, R::Assistant, R::Assistant});
+  REQUIRE(b.targets()[0]);
+  const sim::Vec2 keeper = *b.targets()[0];
+  const sim::Vec2 goal{-0.75, 0.0};
+  // Near enough that the referee sees both teams at a stuck ball (a goal kick, not a penalty),
+  // and between the ball and our goal.
+  CHECK(sim::distance(keeper, ball) < 0.1125);
+  CHECK(sim::distance(keeper, goal) < sim::distance(ball, goal));
+}

@@ -64,7 +64,7 @@ double areaGap(const sim::FieldModel& f, sim::Side side, Vec2 p) {
 }
 
 // The speed from which a robot heading toward `side`'s area still stops short of it: braking at
-// 2.5 m/s^2 (well inside the 6.5 m/s^2 wheel limit, to cover the motor's lag), m/s. No limit
+// 2.0 m/s^2 (well inside the 6.5 m/s^2 wheel limit, to cover the motor's lag), m/s. No limit
 // when it heads away or is already inside (it must be free to leave).
 double areaSpeedLimit(const sim::FieldModel& f, sim::Side side, Vec2 p, double heading) {
   const double gap = areaGap(f, side, p);
@@ -73,7 +73,7 @@ double areaSpeedLimit(const sim::FieldModel& f, sim::Side side, Vec2 p, double h
       sim::sign(side) * std::max(sim::sign(side) * p.x, f.halfLength() - f.goal_area_depth),
       std::clamp(p.y, -f.goal_area_width / 2, f.goal_area_width / 2)};
   if (sim::dot(sim::unitFromAngle(heading), nearest - p) <= 0.0) return 1e9;
-  return std::sqrt(2.0 * 2.5 * std::max(0.0, gap - 0.01)) + 0.05;
+  return std::sqrt(2.0 * 2.0 * std::max(0.0, gap - 0.02)) + 0.05;
 }
 
 }  // namespace
@@ -140,33 +140,47 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
     // keeper: clear it when it is within reach.
     const Vec2 away = ball.position - goal;
     if (auto kick = spinKick(c, away)) return *kick;
-    // A slow ball no attacker contests would be called stuck: go and push it out. With an
-    // attacker on it, the keeper stays on its line (leaving would open the goal).
+    // A slow ball left in the area is called stuck after 5 s: push it out, or, with an
+    // attacker on it, block it.
     bool contested = false;
     for (const auto& r : c.obs.opponents) {
       contested = contested || sim::distance(r.pose.position, ball.position) < p_.keeper_contest;
     }
-    if (sim::norm(ball.velocity) < 0.3 && !contested) {
-      if (auto back = unstick(c, false)) return *back;
-      // From the goal side of the ball, drive through it; from elsewhere, get there first.
+    if (sim::norm(ball.velocity) < 0.3) {
       const Vec2 out = away / std::max(1e-6, sim::norm(away));
       const Vec2 goal_side = ball.position - out * 0.07;
+      // An attacker is on it: block from the goal side. Being near the ball also turns the
+      // referee's stuck-ball call from a penalty against us into a goal kick for us.
+      if (contested) return goTo(c, goal_side, std::nullopt, c.top_speed, false, false);
+      if (auto back = unstick(c, false)) return *back;
+      // From the goal side of the ball, drive through it; from elsewhere, get there first.
       const bool ready = sim::dot(c.me.pose.position - ball.position, out) < -0.03;
       const Vec2 target = ready ? ball.position + out * 0.05 : goal_side;
       return goTo(c, target, std::nullopt, c.top_speed * 0.6, false, false);
     }
   }
-  // Where the ball crosses our line if it is coming; where it is otherwise.
-  double y = ball.position.y;
-  if (ball.velocity.x < -0.05 && ball.position.x > line_x) {
-    y = ball.position.y + ball.velocity.y * (line_x - ball.position.x) / ball.velocity.x;
+  // Stand on the bisector of the angle the goal's posts make at the ball, which leaves equal
+  // gaps either side; aim at where the ball will be keeper_lead ahead, to make up for the
+  // keeper's own lag.
+  const Vec2 seen = ball.position + ball.velocity * p_.keeper_lead;
+  double y = seen.y;
+  if (seen.x > line_x + 0.01) {
+    const Vec2 post_a{goal.x, c.field.goal_width / 2}, post_b{goal.x, -c.field.goal_width / 2};
+    const Vec2 d = (post_a - seen) / sim::distance(post_a, seen) +
+                   (post_b - seen) / sim::distance(post_b, seen);
+    if (d.x < -1e-6) y = seen.y + d.y * (line_x - seen.x) / d.x;
   }
   y = std::clamp(y, -p_.keeper_reach_y, p_.keeper_reach_y);
   const Vec2 target{line_x, y};
-  if (sim::distance(c.me.pose.position, target) < 0.015) {
+  // Slide along the line, never turning across it: the heading stays within about 45 degrees
+  // of the line (m of progress along it per m back toward it), slowing over the last 6 cm.
+  const double dy = y - c.me.pose.position.y, dx = line_x - c.me.pose.position.x;
+  if (std::abs(dy) < 0.01 && std::abs(dx) < 0.015) {
     return {drive_[c.id].face(c.me, sim::kPi / 2, c.robot), target};
   }
-  return goTo(c, target, std::nullopt, c.top_speed, false);
+  const double along = std::max(std::abs(dy), 0.04) * (dy >= 0 ? 1.0 : -1.0);
+  const double speed = c.top_speed * std::min(1.0, (std::abs(dy) + std::abs(dx)) / 0.06);
+  return {drive_[c.id].followHeading(c.me, std::atan2(along, dx), speed, c.robot), target};
 }
 
 std::optional<RobotAction> Behaviours::unstick(const Context& c, bool may_enter_their_area) {

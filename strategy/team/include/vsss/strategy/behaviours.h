@@ -16,8 +16,9 @@ namespace vsss::strategy {
 struct BehaviourParams {
   double keeper_line_x = -0.70;      // m, where the goalkeeper tracks the ball
   double keeper_reach_y = 0.20;      // m, how far it follows the ball sideways
+  double keeper_lead = 0.05;         // s the keeper aims ahead of the ball (its own lag)
   double penalty_line_x = -0.71;     // m, the penalty defender's line
-  double keeper_contest = 0.15;      // m: an opponent this near the ball keeps the keeper home
+  double keeper_contest = 0.15;      // m: an opponent this near the ball: block it, not clear it
   double keeper_ball_margin = 0.03;  // m around our area within which the ball is the keeper's
   double area_clearance = 0.05;      // m kept between a field robot's target and an area edge
   double area_guard = 0.10;          // m from an area edge where field robots stop heading in
