@@ -38,6 +38,7 @@ RefereeStep Referee::start(const WorldState& s, bool kickoff) {
   RefereeStep out;
   half_ = Half::First;
   half_time_ = 0.0;
+  half_ticks_ = 0;
   if (config_.automatic && kickoff) {
     callRestart(out, command(Foul::Kickoff, first_kickoff_), s, config_.placement_time);
   } else {
@@ -108,7 +109,8 @@ RefereeStep Referee::update(const World& world, const StepEvents& events) {
     case Phase::Halted:
       break;
     case Phase::Playing: {
-      half_time_ += world.config().dt;
+      // From a tick count, not a running sum, so reported times carry no rounding drift.
+      half_time_ = static_cast<double>(++half_ticks_) * world.config().dt;
       checkPlay(out, world, events);
       if (phase_ == Phase::Playing) checkStuckBall(out, world);
       const double duration = half_ == Half::OvertimeFirst || half_ == Half::OvertimeSecond
@@ -228,6 +230,7 @@ void Referee::endHalf(RefereeStep& out, const WorldState& s) {
       return;
   }
   half_time_ = 0.0;
+  half_ticks_ = 0;
   out.swap_sides = true;
   // Kickoff alternates each half: the first team kicks off the first half of each pair.
   const bool first_of_pair = half_ == Half::OvertimeFirst;

@@ -3,6 +3,7 @@
 // foul -> placements -> STOP -> GAME_ON, all in simulated time. It knows nothing of strategy:
 // teams appear only as proposed placements. docs/REFEREE.md describes every rule.
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -115,8 +116,9 @@ class Referee {
   Phase phase_ = Phase::Halted;
   Half half_ = Half::First;
   double half_time_ = 0.0;
-  double phase_until_ = 0.0;  // world time (s) when the current Placing/Stopped phase ends
-  bool auto_game_on_ = true;  // Stopped ends by itself (false after an ordered STOP)
+  std::int64_t half_ticks_ = 0;  // control ticks of play into the current half
+  double phase_until_ = 0.0;     // world time (s) when the current Placing/Stopped phase ends
+  bool auto_game_on_ = true;     // Stopped ends by itself (false after an ordered STOP)
   RefereeCommand last_;
   RefereeCommand restart_;
   Vec2 restart_ball_;
