@@ -146,7 +146,12 @@ TEST_CASE("attack turns to defense and back as the ball crosses the hysteresis b
     coach->update(o);
     CHECK(coach->teamState() == "defending");
     CHECK(describe(coach->roles()) == describe({R::Goalkeeper, R::Wingback, R::Fullback}));
-    o.ball.position.x = 0.05;  // inside the band: keep defending
+    o.time += 0.2;
+    o.ball.position.x = 0.15;  // struck back beyond 0.10 within the 0.3 s dwell: keep defending
+    coach->update(o);
+    CHECK(coach->teamState() == "defending");
+    o.time += 0.2;
+    o.ball.position.x = 0.05;  // after the dwell, inside the band: keep defending
     coach->update(o);
     CHECK(coach->teamState() == "defending");
     o.ball.position.x = 0.15;  // beyond 0.10: attack, the Wingback becomes the Striker

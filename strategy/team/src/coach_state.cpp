@@ -88,6 +88,7 @@ void toDefenseRoles(CoachState& s, const sim::Observation& obs) {
     }
   }
   setRoles(s, next);
+  s.last_group_change = s.now;
 }
 
 void toAttackRoles(CoachState& s) {
@@ -98,6 +99,7 @@ void toAttackRoles(CoachState& s) {
     if (r == Role::PenaltyDefender) r = Role::Goalkeeper;
   }
   setRoles(s, next);
+  s.last_group_change = s.now;
 }
 
 }  // namespace vsss::strategy

@@ -10,12 +10,14 @@ bool Predicates::dwelt(const CoachState& s, SwapKind k) const {
   return s.now - s.last_swap[static_cast<int>(k)] >= p_.swap_dwell;
 }
 
-bool Predicates::shouldContinueAttacking(const sim::Observation& obs, const CoachState&) const {
-  return projectedBallX(obs) >= p_.attack_exit_x;
+// A ball struck hard moves the projection by tenths of a metre in one tick, across the whole
+// hysteresis band: the dwell keeps one such tick from flipping the team there and back.
+bool Predicates::shouldContinueAttacking(const sim::Observation& obs, const CoachState& s) const {
+  return s.now - s.last_group_change < p_.group_dwell || projectedBallX(obs) >= p_.attack_exit_x;
 }
 
-bool Predicates::shouldContinueDefending(const sim::Observation& obs, const CoachState&) const {
-  return projectedBallX(obs) <= p_.defense_exit_x;
+bool Predicates::shouldContinueDefending(const sim::Observation& obs, const CoachState& s) const {
+  return s.now - s.last_group_change < p_.group_dwell || projectedBallX(obs) <= p_.defense_exit_x;
 }
 
 bool Predicates::shouldSwapStrikerAssistant(const sim::Observation& obs,

@@ -21,7 +21,7 @@ struct BehaviourParams {
   double keeper_contest = 0.15;      // m: an opponent this near the ball: block it, not clear it
   double keeper_ball_margin = 0.03;  // m around our area within which the ball is the keeper's
   double area_clearance = 0.05;      // m kept between a field robot's target and an area edge
-  double area_guard = 0.10;          // m from an area edge where field robots stop heading in
+  double area_guard = 0.14;          // m from an area edge where field robots stop heading in
   double area_wait = 0.12;           // m in front of our area where field robots wait while the
                                      // ball is the keeper's
   double assistant_back = 0.30;      // m the assistant stays behind the ball

@@ -20,7 +20,8 @@ struct CoachState {
   sim::RefereeView restart;  // the latest restart (kickoff, penalty, goal kick, free ball)
   sim::Vec2 restart_ball;    // own frame, the ball's spot at that restart
   std::array<double, 3> last_swap{-1e9, -1e9, -1e9};  // s, by SwapKind
-  int role_changes = 0;                               // robots that changed role, all told
+  double last_group_change = -1e9;  // s, when the team last went from attack to defense or back
+  int role_changes = 0;             // robots that changed role, all told
 };
 
 // The robot playing `r`, or -1.

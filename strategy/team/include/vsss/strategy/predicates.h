@@ -10,6 +10,7 @@ struct PredicateParams {
   double lookahead = 0.25;              // s the ball is projected ahead along its velocity
   double attack_exit_x = -0.15;         // m: stop attacking when the projected ball is behind this
   double defense_exit_x = 0.10;         // m: stop defending when it is beyond this (0.25 m band)
+  double group_dwell = 0.3;             // s after going to attack or defense before going back
   double swap_margin = 0.10;            // m a robot must be better placed by to take a role
   double swap_dwell = 0.5;              // s after a swap before the same swap may fire again
   double keeper_out_distance = 0.25;    // m from our goal centre: the goalkeeper is out of goal
