@@ -172,8 +172,8 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
   }
   y = std::clamp(y, -p_.keeper_reach_y, p_.keeper_reach_y);
   const Vec2 target{line_x, y};
-  // Slide along the line, never turning across it: the heading stays within about 45 degrees
-  // of the line (m of progress along it per m back toward it), slowing over the last 6 cm.
+  // Slide along the line, never turning across it: head along it while steering back onto it
+  // (at most 45 degrees off it until 4 cm from the target), slowing over the last 6 cm.
   const double dy = y - c.me.pose.position.y, dx = line_x - c.me.pose.position.x;
   if (std::abs(dy) < 0.01 && std::abs(dx) < 0.015) {
     return {drive_[c.id].face(c.me, sim::kPi / 2, c.robot), target};
