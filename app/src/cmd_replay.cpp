@@ -1,4 +1,5 @@
 // vsss replay: reruns a scenario deterministically and renders the frames of a time window.
+#include <cstdint>
 #include <cstdio>
 
 #include "commands.h"
@@ -17,13 +18,15 @@ int runReplay(int argc, char** argv) {
         "from", "Start of the window, s", cxxopts::value<double>()->default_value("0"))(
         "to", "End of the window, s", cxxopts::value<double>())(
         "every", "Draw every K-th tick (K >= 1)", cxxopts::value<int>()->default_value("1"))(
-        "out", "Output directory", cxxopts::value<std::string>());
+        "out", "Output directory", cxxopts::value<std::string>())(
+        "seed", "Match seed instead of the file's", cxxopts::value<std::uint64_t>());
     options.parse_positional({"file"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("file")) throw UsageError("no scenario file given");
     if (!args.count("out")) throw UsageError("--out DIR is required");
-    const Scenario s = loadScenario(args["file"].as<std::string>());
+    Scenario s = loadScenario(args["file"].as<std::string>());
+    if (args.count("seed")) s.seed = args["seed"].as<std::uint64_t>();
     const double from = args["from"].as<double>();
     const double to = args.count("to") ? args["to"].as<double>() : s.time_limit;
     if (!(from >= 0.0) || !(to >= from)) throw UsageError("need 0 <= --from <= --to");

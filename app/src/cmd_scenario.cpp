@@ -1,5 +1,7 @@
 // vsss scenario: runs scenario files, prints each expectation's result; 0 all pass, 1 an
-// expectation failed, 2 a bad file. --report DIR writes a failure report per failed scenario.
+// expectation failed, 2 a bad file. --report DIR writes a failure report per failed scenario;
+// --seed N runs every file with seed N instead of its own (does it pass by luck?).
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -19,7 +21,8 @@ int runScenarioCommand(int argc, char** argv) {
                           cxxopts::value<std::vector<std::string>>())(
         "report", "Write a failure report per failed scenario under DIR",
         cxxopts::value<std::string>())("junit", "Write JUnit XML to FILE",
-                                       cxxopts::value<std::string>());
+                                       cxxopts::value<std::string>())(
+        "seed", "Run with this match seed instead of each file's", cxxopts::value<std::uint64_t>());
     options.parse_positional({"files"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
@@ -30,7 +33,8 @@ int runScenarioCommand(int argc, char** argv) {
     for (const std::string& file : args["files"].as<std::vector<std::string>>()) {
       ScenarioOutcome o{file, std::filesystem::path(file).stem().string()};
       try {
-        const Scenario s = loadScenario(file);
+        Scenario s = loadScenario(file);
+        if (args.count("seed")) s.seed = args["seed"].as<std::uint64_t>();
         o.name = s.name;
         const ScenarioResult r = runScenario(s);
         o.passed = r.passed;

@@ -220,8 +220,9 @@ const char* toString(ExpectationResult::Outcome o) {
 }
 
 std::string replayCommand(const Scenario& s, double from, double to) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, " --from %.2f --to %.2f", std::max(0.0, from), to);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " --seed %llu --from %.2f --to %.2f",
+                static_cast<unsigned long long>(s.seed), std::max(0.0, from), to);
   return "vsss replay " + s.file + buf + " --out replay-" + s.name;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -87,4 +89,27 @@ TEST_CASE("the CLI exits 2 for a malformed file and 1 for a failing scenario") {
   CHECK(exitCode("tests/scenario/failing/idle_never_scores.yaml") == 1);
   CHECK(exitCode("scenarios/bt/kickoff_for.yaml") == 0);
   CHECK(exitCode("--bogus scenarios/bt/kickoff_for.yaml") == 2);
+}
+
+TEST_CASE("a scenario runs with the seed given on the command line, and replays with it") {
+  const std::string vsss = std::string(VSSS_BINARY_DIR) + "/app/vsss";
+  const std::string cd = "cd " + std::string(VSSS_SOURCE_DIR) + " && ";
+  const std::string out = std::string(VSSS_BINARY_DIR) + "/test-seed-override.txt";
+  const int status = std::system(
+      (cd + vsss + " scenario --seed 7 scenarios/bt/kickoff_for.yaml > " + out + " 2>&1").c_str());
+  CHECK(WEXITSTATUS(status) == 0);
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text.find("(scenarios/bt/kickoff_for.yaml), seed 7") != std::string::npos);
+
+  const std::string frames = std::string(VSSS_BINARY_DIR) + "/test-seed-replay";
+  const int replay = std::system((cd + vsss +
+                                  " replay scenarios/bt/kickoff_for.yaml --seed 7 --from 0 --to "
+                                  "0.05 --out " +
+                                  frames + " > /dev/null 2>&1")
+                                     .c_str());
+  CHECK(WEXITSTATUS(replay) == 0);
+  const int bad = std::system(
+      (cd + vsss + " scenario --seed x scenarios/bt/kickoff_for.yaml > /dev/null 2>&1").c_str());
+  CHECK(WEXITSTATUS(bad) == 2);
 }

@@ -53,6 +53,7 @@ TEST_CASE("a failing scenario's report has its frames, trace, transitions and HT
   CHECK(html.find("idle_team_scores") != std::string::npos);
   CHECK(html.find("not met within 3.00 s") != std::string::npos);
   CHECK(html.find("vsss replay") != std::string::npos);
+  CHECK(html.find("--seed 2 --from") != std::string::npos);  // replays the seed that failed
   CHECK(html.find("seed</th><td>2<") != std::string::npos);
   CHECK(html.find("frames/contact_sheet.png") != std::string::npos);
 
