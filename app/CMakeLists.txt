@@ -11,6 +11,7 @@ vsss_library(vsss_app
     src/scenario_report.cpp
     src/scenario_run.cpp
     src/stats.cpp
+    src/text_file.cpp
     src/tournament.cpp
     src/tournament_files.cpp
     src/tournament_report.cpp

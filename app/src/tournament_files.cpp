@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vsss/app/text_file.h"
 #include "vsss/app/tournament.h"
 
 namespace vsss::app {
@@ -38,13 +39,6 @@ TournamentSettings settingsFrom(const Json& j) {
   return s;
 }
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 std::string shardText(const Shard& s) {
   return std::to_string(s.index) + "/" + std::to_string(s.count);
 }
@@ -61,10 +55,10 @@ void writeTournament(const std::string& dir, const TournamentSettings& s, const 
                          {"settings", settingsJson(s)},
                          {"shard", {{"index", shard.index}, {"count", shard.count}}},
                          {"games_here", games.size()}};
-  writeText(out / "tournament.json", manifest.dump(2) + "\n");
+  writeTextFile(out / "tournament.json", manifest.dump(2) + "\n");
   std::string lines;
   for (const auto& g : games) lines += gameToJson(g) + "\n";
-  writeText(out / "games.jsonl", lines);
+  writeTextFile(out / "games.jsonl", lines);
   writeTournamentReport(dir, s, shard, games, run);
 }
 

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <variant>
 
 #include <nlohmann/json.hpp>
 
 #include "vsss/app/html.h"
+#include "vsss/app/text_file.h"
 #include "vsss/app/tournament.h"
 
 #include "vsss/render/histogram.h"
@@ -418,13 +418,6 @@ Json summaryJson(const TournamentSettings& s, const Shard& shard, const Tourname
   return j;
 }
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
 std::string summaryLine(const TournamentSettings& s, const TournamentSummary& r) {
@@ -470,11 +463,11 @@ void writeTournamentReport(const std::string& dir, const TournamentSettings& s, 
   const TournamentSummary r = summarize(games);
   double simulated = 0.0;  // s, play plus stoppages
   for (const auto& g : games) simulated += g.time;
-  writeText(out / "summary.json", summaryJson(s, shard, r, simulated, run).dump(2) + "\n");
+  writeTextFile(out / "summary.json", summaryJson(s, shard, r, simulated, run).dump(2) + "\n");
   const auto no_plot = drawHistogram(out, s, games);
   const Document report = buildReport(s, shard, r, no_plot);
-  writeText(out / "report.md", markdown(report));
-  writeText(out / "report.html", html(report));
+  writeTextFile(out / "report.md", markdown(report));
+  writeTextFile(out / "report.html", html(report));
 }
 
 }  // namespace vsss::app

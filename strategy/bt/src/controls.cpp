@@ -7,7 +7,15 @@ namespace vsss::bt::detail {
 
 namespace {
 
-class Sequence : public ControlNode {
+constexpr Status opposite(Status s) {
+  return s == Status::Success ? Status::Failure : Status::Success;
+}
+
+// Sequence (Decides = FAILURE) and Fallback (Decides = SUCCESS): ticks the children in order;
+// the first child that returns `Decides` ends it with that status, otherwise it ends with the
+// opposite once every child has; SKIPPED if every child was skipped.
+template <Status Decides>
+class Chain : public ControlNode {
  public:
   using ControlNode::ControlNode;
 
@@ -19,7 +27,7 @@ class Sequence : public ControlNode {
     while (current_ < n) {
       const Status s = children_[current_]->executeTick();
       if (s == Status::Running) return s;
-      if (s == Status::Failure) {
+      if (s == Decides) {
         resetChildren();
         current_ = 0;
         return s;
@@ -31,7 +39,7 @@ class Sequence : public ControlNode {
     resetChildren();
     current_ = 0;
     skipped_ = 0;
-    return all_skipped ? Status::Skipped : Status::Success;
+    return all_skipped ? Status::Skipped : opposite(Decides);
   }
   void halt() override {
     current_ = 0;
@@ -43,6 +51,8 @@ class Sequence : public ControlNode {
   std::size_t current_ = 0;
   std::size_t skipped_ = 0;
 };
+using Sequence = Chain<Status::Failure>;
+using Fallback = Chain<Status::Success>;
 
 // Like Sequence, but a failure keeps the position: the next tick resumes at the failed child.
 // A halt keeps it too (as in BehaviorTree.CPP).
@@ -77,8 +87,10 @@ class SequenceWithMemory : public ControlNode {
   std::size_t skipped_ = 0;
 };
 
-// Ticks every child from the first each time: an earlier child that fails halts the running one.
-class ReactiveSequence : public ControlNode {
+// ReactiveSequence and ReactiveFallback: tick every child from the first each time; a child
+// returning `Decides` ends it (halting the running one), a running child halts the others.
+template <Status Decides>
+class ReactiveChain : public ControlNode {
  public:
   using ControlNode::ControlNode;
 
@@ -95,81 +107,18 @@ class ReactiveSequence : public ControlNode {
         }
         return s;
       }
-      if (s == Status::Failure) {
+      if (s == Decides) {
         resetChildren();
         return s;
       }
       if (s == Status::Skipped) haltChild(i);
     }
     resetChildren();
-    return all_skipped ? Status::Skipped : Status::Success;
+    return all_skipped ? Status::Skipped : opposite(Decides);
   }
 };
-
-class Fallback : public ControlNode {
- public:
-  using ControlNode::ControlNode;
-
- protected:
-  Status tick() override {
-    const std::size_t n = children_.size();
-    if (!isActive(status())) skipped_ = 0;
-    setStatus(Status::Running);
-    while (current_ < n) {
-      const Status s = children_[current_]->executeTick();
-      if (s == Status::Running) return s;
-      if (s == Status::Success) {
-        resetChildren();
-        current_ = 0;
-        return s;
-      }
-      if (s == Status::Skipped) ++skipped_;
-      ++current_;
-    }
-    const bool all_skipped = skipped_ == n;
-    resetChildren();
-    current_ = 0;
-    skipped_ = 0;
-    return all_skipped ? Status::Skipped : Status::Failure;
-  }
-  void halt() override {
-    current_ = 0;
-    skipped_ = 0;
-    ControlNode::halt();
-  }
-
- private:
-  std::size_t current_ = 0;
-  std::size_t skipped_ = 0;
-};
-
-class ReactiveFallback : public ControlNode {
- public:
-  using ControlNode::ControlNode;
-
- protected:
-  Status tick() override {
-    bool all_skipped = true;
-    setStatus(Status::Running);
-    for (std::size_t i = 0; i < children_.size(); ++i) {
-      const Status s = children_[i]->executeTick();
-      all_skipped = all_skipped && s == Status::Skipped;
-      if (s == Status::Running) {
-        for (std::size_t j = 0; j < children_.size(); ++j) {
-          if (j != i) haltChild(j);
-        }
-        return s;
-      }
-      if (s == Status::Success) {
-        resetChildren();
-        return s;
-      }
-      if (s == Status::Skipped) haltChild(i);
-    }
-    resetChildren();
-    return all_skipped ? Status::Skipped : Status::Failure;
-  }
-};
+using ReactiveSequence = ReactiveChain<Status::Failure>;
+using ReactiveFallback = ReactiveChain<Status::Success>;
 
 // Negative thresholds count from the number of children: -1 means all of them.
 std::size_t threshold(int value, std::size_t children) {

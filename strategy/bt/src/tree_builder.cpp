@@ -298,6 +298,17 @@ std::unique_ptr<TreeNode> construct(const NodeBuilder& builder, const std::strin
 
 }  // namespace
 
+TreeNode* TreeBuilder::instantiate(const NodeBuilder& builder, const std::string& name,
+                                   const NodeConfig& config, const XmlElement& e, Blackboard& bb,
+                                   const std::string& who) {
+  auto conditions = compileConditions(e, bb, who);
+  auto node = construct(builder, name, config, e, who);
+  node->conditions_ = std::move(conditions);
+  TreeNode* raw = node.get();
+  adopt(std::move(node), config.uid);
+  return raw;
+}
+
 TreeNode* TreeBuilder::buildNode(const XmlElement& e, Blackboard& bb, const std::string& path,
                                  const std::string& instance_path, int depth) {
   const bool is_subtree = e.tag == "SubTree";
@@ -338,12 +349,7 @@ TreeNode* TreeBuilder::buildNode(const XmlElement& e, Blackboard& bb, const std:
                       bindPorts(e, original, original != nullptr, bb, who),
                       path,
                       uid};
-    auto conditions = compileConditions(e, bb, who);
-    auto node = construct(sub->second.builder, name, config, e, who);
-    node->conditions_ = std::move(conditions);
-    TreeNode* raw = node.get();
-    adopt(std::move(node), uid);
-    return raw;
+    return instantiate(sub->second.builder, name, config, e, bb, who);
   }
   if (is_subtree) return buildSubTree(e, id, name, bb, path, instance_path, depth);
 
@@ -366,11 +372,7 @@ TreeNode* TreeBuilder::buildNode(const XmlElement& e, Blackboard& bb, const std:
   NodeConfig config{
       &bb, d_->context.get(), keep(reg->second.manifest), &e, bindPorts(e, &m, true, bb, who), path,
       uid};
-  auto conditions = compileConditions(e, bb, who);
-  auto node = construct(reg->second.builder, name, config, e, who);
-  node->conditions_ = std::move(conditions);
-  TreeNode* raw = node.get();
-  adopt(std::move(node), uid);
+  TreeNode* raw = instantiate(reg->second.builder, name, config, e, bb, who);
   if (m.kind == NodeKind::Control && dynamic_cast<ControlNode*>(raw) == nullptr) {
     failAt(e, who, "is registered as a control node but does not derive from ControlNode");
   }

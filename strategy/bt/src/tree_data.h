@@ -60,6 +60,10 @@ class TreeBuilder {
                                      const std::string& who);
   std::uint16_t reserveUid(const XmlElement& element, const std::string& who, int depth);
   void adopt(std::unique_ptr<TreeNode> node, std::uint16_t uid);
+  // Compiles the element's preconditions, builds the node and adopts it under config.uid.
+  TreeNode* instantiate(const NodeBuilder& builder, const std::string& name,
+                        const NodeConfig& config, const XmlElement& element, Blackboard& blackboard,
+                        const std::string& who);
   const NodeManifest* keep(std::shared_ptr<const NodeManifest> manifest);
 
   const FactoryData& factory_;

@@ -1,0 +1,11 @@
+#pragma once
+// Writing a whole text file at once, for the result files of tournaments.
+#include <filesystem>
+#include <string>
+
+namespace vsss::app {
+
+// Replaces `path` with `text` (bytes as given); throws std::runtime_error naming the file.
+void writeTextFile(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace vsss::app
