@@ -4,7 +4,9 @@ vsss_library(vsss_app
     src/cli.cpp
     src/frames.cpp
     src/html.cpp
+    src/input.cpp
     src/match_report.cpp
+    src/output_dir.cpp
     src/policies.cpp
     src/scenario_model.cpp
     src/scenario_parse.cpp
@@ -31,3 +33,15 @@ add_executable(vsss
   src/cmd_tournament.cpp)
 target_link_libraries(vsss PRIVATE vsss_app)
 vsss_target_defaults(vsss)
+
+if(VSSS_FUZZ)
+  # The scenario parser and the tournament-directory reader under libFuzzer (docs/INPUT.md).
+  target_compile_options(vsss_app PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  foreach(target fuzz_scenario_yaml fuzz_manifest)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE vsss_app)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    vsss_target_defaults(${target})
+  endforeach()
+endif()

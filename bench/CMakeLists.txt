@@ -18,3 +18,7 @@ vsss_target_defaults(bench_render)
 add_executable(bench_tournament bench_tournament.cpp)
 target_link_libraries(bench_tournament PRIVATE vsss_app)
 vsss_target_defaults(bench_tournament)
+
+add_executable(bench_soak bench_soak.cpp)
+target_link_libraries(bench_soak PRIVATE vsss_app)
+vsss_target_defaults(bench_soak)

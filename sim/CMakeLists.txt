@@ -10,6 +10,17 @@ vsss_library(vsss_sim
     src/recording.cpp
     src/referee.cpp
     src/referee_command.cpp
+    src/state_limits.cpp
     src/world.cpp
     src/world_state.cpp
   PRIVATE_LIBS box2d::box2d)
+
+if(VSSS_FUZZ)
+  # The recording reader under libFuzzer (docs/INPUT.md): coverage for the library.
+  target_compile_options(vsss_sim PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  add_executable(fuzz_recording fuzz/fuzz_recording.cpp)
+  target_link_libraries(fuzz_recording PRIVATE vsss_sim)
+  target_compile_options(fuzz_recording PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_recording PRIVATE -fsanitize=fuzzer,address,undefined)
+  vsss_target_defaults(fuzz_recording)
+endif()

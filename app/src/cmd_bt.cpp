@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
 #include "vsss/bt/bt.h"
 #include "vsss/strategy/bt_coach.h"
 
@@ -87,7 +88,7 @@ int validate(int argc, char** argv) {
   bt::Factory factory;
   registerCoach(factory, result);
   registerEnums(factory, result);
-  factory.registerBehaviorTreeFromFile(file);
+  factory.registerBehaviorTreeFromText(readInputFile(file, kMaxTreeBytes), file);  // bounded
   const std::vector<std::string> declared = bt::addPlaceholders(factory);
   const std::string main_id = factory.mainTreeId();
   for (const std::string& id : factory.registeredBehaviorTrees()) factory.createTree(id);
@@ -107,27 +108,27 @@ int run(int argc, char** argv) {
       "Ticks a tree alone and prints every status transition as 'TICK NAME FROM TO', then "
       "'TICK root STATUS' after each tick. Mocked nodes return scripted statuses.");
   addTreeOptions(options);
-  options.add_options()("ticks", "number of ticks (required)", cxxopts::value<int>())(
+  options.add_options()("ticks", "number of ticks, 0..1000000 (required)",
+                        cxxopts::value<std::string>())(
       "mock",
       "ID=STATUSES: every node with this ID (or SubTree ID) returns these statuses in turn "
       "(S, F, R, K), repeating the last",
       cxxopts::value<std::string>())("set", "KEY=VALUE: a root blackboard value before tick 1",
                                      cxxopts::value<std::string>())(
-      "dt-ms", "simulated time per tick, ms", cxxopts::value<double>()->default_value("10"))(
+      "dt-ms", "simulated time per tick, ms, in [0, 60000]",
+      cxxopts::value<std::string>()->default_value("10"))(
       "btlog", "also write a Groot2 log (.btlog)", cxxopts::value<std::string>());
   cxxopts::ParseResult result;
   if (parseOrHelp(options, argc, argv, result)) return kExitOk;
   const std::string file = treeFile(result);
   if (result.count("ticks") == 0) throw UsageError("--ticks is required");
-  const int ticks = result["ticks"].as<int>();
-  if (ticks < 0) throw UsageError("--ticks must be >= 0");
-  const double dt = result["dt-ms"].as<double>();
-  if (!(dt >= 0.0)) throw UsageError("--dt-ms must be >= 0");
+  const int ticks = static_cast<int>(flagWhole(result, "ticks", 0, 1000000, "ticks"));
+  const double dt = flagNumber(result, "dt-ms", {0.0, 60000.0, "ms"});
 
   bt::Factory factory;
   registerCoach(factory, result);
   registerEnums(factory, result);
-  factory.registerBehaviorTreeFromFile(file);
+  factory.registerBehaviorTreeFromText(readInputFile(file, kMaxTreeBytes), file);  // bounded
   std::vector<std::string> mocked;
   for (const std::string& spec : all(result, "mock")) {
     const bt::MockSpec mock = bt::parseMockSpec(spec);

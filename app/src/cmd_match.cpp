@@ -3,10 +3,13 @@
 #include <cinttypes>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
 #include "vsss/app/match_report.h"
+#include "vsss/app/output_dir.h"
 #include "vsss/app/policies.h"
 #include "vsss/sim/match.h"
 
@@ -17,16 +20,17 @@ int runMatch(int argc, char** argv) {
     cxxopts::Options options("vsss match", "Play one game between two policies");
     options.add_options()("blue", "Blue team's policy", cxxopts::value<std::string>())(
         "yellow", "Yellow team's policy", cxxopts::value<std::string>())(
-        "seed", "Match seed", cxxopts::value<std::uint64_t>()->default_value("1"))(
-        "duration", "Seconds of play in the game (two halves), > 0",
-        cxxopts::value<double>()->default_value("600"))(
+        "seed", "Match seed", cxxopts::value<std::string>()->default_value("1"))(
+        "duration", "Seconds of play in the game (two halves), in (0, 1200]",
+        cxxopts::value<std::string>()->default_value("600"))(
         "overtime", "Play two overtime halves when level")("record", "Save the recording to FILE",
                                                            cxxopts::value<std::string>())(
-        "vision-noise", "Gaussian vision noise on positions, m (>= 0)",
-        cxxopts::value<double>()->default_value("0.002"))(
-        "heading-noise", "Gaussian vision noise on headings, rad (>= 0)",
-        cxxopts::value<double>()->default_value("0.01"))(
-        "latency", "Vision latency in ticks (>= 0)", cxxopts::value<int>()->default_value("0"));
+        "vision-noise", "Gaussian vision noise on positions, m, in [0, 0.1]",
+        cxxopts::value<std::string>()->default_value("0.002"))(
+        "heading-noise", "Gaussian vision noise on headings, rad, in [0, pi]",
+        cxxopts::value<std::string>()->default_value("0.01"))(
+        "latency", "Vision latency in ticks, 0..60",
+        cxxopts::value<std::string>()->default_value("0"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("blue") || !args.count("yellow")) {
@@ -34,20 +38,20 @@ int runMatch(int argc, char** argv) {
     }
     const std::string blue = args["blue"].as<std::string>();
     const std::string yellow = args["yellow"].as<std::string>();
-    const double duration = args["duration"].as<double>();
-    if (!(duration > 0.0)) throw UsageError("--duration must be > 0");
-    if (args["vision-noise"].as<double>() < 0) throw UsageError("--vision-noise must be >= 0");
-    if (args["heading-noise"].as<double>() < 0) throw UsageError("--heading-noise must be >= 0");
-    if (args["latency"].as<int>() < 0) throw UsageError("--latency must be >= 0");
+    const double duration = flagNumber(args, "duration", limits::kGameSeconds);
 
     sim::MatchConfig config;
-    config.seed = args["seed"].as<std::uint64_t>();
+    config.seed = flagSeed(args, "seed");
     config.referee.half_duration = duration / 2;
     config.referee.overtime = args.count("overtime") > 0;
-    config.vision.position_sd = args["vision-noise"].as<double>();
-    config.vision.heading_sd = args["heading-noise"].as<double>();
-    config.vision.latency_ticks = args["latency"].as<int>();
+    config.vision.position_sd = flagNumber(args, "vision-noise", limits::kVisionNoise);
+    config.vision.heading_sd = flagNumber(args, "heading-noise", limits::kHeadingNoise);
+    config.vision.latency_ticks =
+        static_cast<int>(flagWhole(args, "latency", 0, limits::kMaxLatencyTicks, "ticks"));
     config.record = args.count("record") > 0;
+    // Before the game: a path that cannot be written fails now, not after ten minutes of play.
+    std::optional<OutputFile> record;
+    if (config.record) record.emplace(args["record"].as<std::string>(), "--record");
     config.description = "vsss match --blue " + blue + " --yellow " + yellow + " --seed " +
                          std::to_string(config.seed);
     sim::Match match(config, makePolicy(blue), makePolicy(yellow));
@@ -62,7 +66,8 @@ int runMatch(int argc, char** argv) {
                 result.final_hash, result.time / wall, wall);
     if (config.record) {
       const std::string path = args["record"].as<std::string>();
-      match.recording()->save(path);
+      match.recording()->save(record->temporary());
+      record->commit();
       std::printf("recording: %s (%zu ticks)\n", path.c_str(), match.recording()->snapshots.size());
     }
     return kExitOk;

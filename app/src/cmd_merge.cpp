@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/output_dir.h"
 #include "vsss/app/tournament.h"
 
 namespace vsss::app {
@@ -16,6 +17,7 @@ int runMerge(int argc, char** argv) {
     options.positional_help("DIR...");
     options.add_options()("out", "Output directory",
                           cxxopts::value<std::string>()->default_value("merged"))(
+        "force", "Replace another tournament's files in --out")(
         "dirs", "Shard directories", cxxopts::value<std::vector<std::string>>());
     options.parse_positional({"dirs"});
     cxxopts::ParseResult args;
@@ -33,12 +35,10 @@ int runMerge(int argc, char** argv) {
       shards.push_back(readTournament(dir));
     }
     const TournamentDir merged = mergeShards(shards);
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec || !std::filesystem::is_directory(out)) {
-      throw UsageError("--out " + out + ": cannot create the directory");
-    }
-    writeTournament(out, merged.settings, merged.shard, merged.games, std::nullopt);
+    OutputDir dir(out, "--out", kTournamentFiles, args.count("force") > 0);
+    writeTournament(dir.staging().string(), merged.settings, merged.shard, merged.games,
+                    std::nullopt);
+    dir.commit();
     std::cout << "merged " << shards.size() << " shard(s) into " << out << ": "
               << summaryLine(merged.settings, summarize(merged.games)) << "\n";
     return kExitOk;

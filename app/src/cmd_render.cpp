@@ -10,6 +10,8 @@
 #include "commands.h"
 #include "vsss/app/cli.h"
 #include "vsss/app/frames.h"
+#include "vsss/app/input.h"
+#include "vsss/app/output_dir.h"
 #include "vsss/render/frame.h"
 #include "vsss/sim/recording.h"
 
@@ -73,16 +75,19 @@ int runRender(int argc, char** argv) {
     options.positional_help("RECORDING");
     options.add_options()("recording", "Recording file (vsss match --record FILE)",
                           cxxopts::value<std::string>())(
-        "from", "Start time T0, s (default: the recording's start)", cxxopts::value<double>())(
-        "to", "End time T1 >= T0, s (default: the recording's end)", cxxopts::value<double>())(
-        "every", "Draw every K-th tick, K >= 1", cxxopts::value<int>()->default_value("1"))(
+        "from", "Start time T0, s (default: the recording's start)", cxxopts::value<std::string>())(
+        "to", "End time T1 >= T0, s (default: the recording's end)", cxxopts::value<std::string>())(
+        "every", "Draw every K-th tick, 1..100000",
+        cxxopts::value<std::string>()->default_value("1"))(
         "size", "Frame size WxH, px", cxxopts::value<std::string>()->default_value("800x700"))(
         "out", "Output directory, created if missing", cxxopts::value<std::string>())(
+        "force", "Replace the frames of another run in --out")(
         "overlays", "Comma list of ball-trail, robot-trails, targets, path, all, none",
         cxxopts::value<std::string>()->default_value("all"))(
         "trail", "Seconds of past positions in the trails (0..60)",
-        cxxopts::value<double>()->default_value("2"))(
-        "sheet", "Frames on the contact sheet (1..64)", cxxopts::value<int>()->default_value("16"));
+        cxxopts::value<std::string>()->default_value("2"))(
+        "sheet", "Frames on the contact sheet (1..64)",
+        cxxopts::value<std::string>()->default_value("16"));
     options.parse_positional({"recording"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
@@ -92,29 +97,26 @@ int runRender(int argc, char** argv) {
     FrameWindowOptions o;
     std::tie(o.frame.width, o.frame.height) = parseSize(args["size"].as<std::string>());
     o.frame.overlays = parseOverlays(args["overlays"].as<std::string>());
-    o.every = args["every"].as<int>();
-    if (o.every < 1) throw UsageError("--every must be >= 1");
-    o.sheet_frames = args["sheet"].as<int>();
-    if (o.sheet_frames < 1 || o.sheet_frames > kMaxSheet) {
-      throw UsageError("--sheet must be in 1.." + std::to_string(kMaxSheet));
-    }
-    o.trail = args["trail"].as<double>();
-    if (!(o.trail >= 0.0 && o.trail <= kMaxTrail)) throw UsageError("--trail must be in 0..60 s");
+    o.every = static_cast<int>(flagWhole(args, "every", 1, 100000, "ticks"));
+    o.sheet_frames = static_cast<int>(flagWhole(args, "sheet", 1, kMaxSheet, "frames"));
+    o.trail = flagNumber(args, "trail", {0.0, kMaxTrail, "s"});
     o.progress = isatty(STDERR_FILENO) != 0;  // quiet in CI
 
     const std::string path = args["recording"].as<std::string>();
-    if (!std::filesystem::is_regular_file(path)) {
-      throw UsageError(path + ": no such file (or not a regular file)");
-    }
+    checkInputFile(path, kMaxRecordingBytes);               // a regular file below the cap
     const sim::Recording rec = sim::Recording::load(path);  // RecordingError -> exit 2
     if (rec.snapshots.empty()) throw UsageError(path + ": the recording has no snapshots");
-    const double t0 =
-        args.count("from") ? args["from"].as<double>() : rec.snapshots.front().world.time;
-    const double t1 = args.count("to") ? args["to"].as<double>() : rec.snapshots.back().world.time;
+    const double t0 = args.count("from") ? flagNumber(args, "from", limits::kRecordingTime)
+                                         : rec.snapshots.front().world.time;
+    const double t1 = args.count("to") ? flagNumber(args, "to", limits::kRecordingTime)
+                                       : rec.snapshots.back().world.time;
     const auto [first, last] = ticksBetween(rec, t0, t1);
 
     const std::string out = args["out"].as<std::string>();
-    const FrameWindow w = writeFrameWindow(rec, first, last, out, o);
+    OutputDir dir(out, "--out", kFrameFiles, args.count("force") > 0);
+    FrameWindow w = writeFrameWindow(rec, first, last, dir.staging(), o);
+    dir.commit();
+    w.contact_sheet = (std::filesystem::path(out) / "contact_sheet.png").string();
     std::printf(
         "wrote %zu frames (t %.3f..%.3f s, every %d tick%s, %dx%d) to %s; contact sheet %s\n",
         w.frames.size(), w.times.front(), w.times.back(), o.every, o.every == 1 ? "" : "s",

@@ -5,9 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
+#include "vsss/app/output_dir.h"
 #include "vsss/app/scenario.h"
 #include "vsss/app/scenario_report.h"
 #include "vsss/app/scenario_runner.h"
@@ -22,19 +25,22 @@ int runScenarioCommand(int argc, char** argv) {
         "report", "Write a failure report per failed scenario under DIR",
         cxxopts::value<std::string>())("junit", "Write JUnit XML to FILE",
                                        cxxopts::value<std::string>())(
-        "seed", "Run with this match seed instead of each file's", cxxopts::value<std::uint64_t>());
+        "seed", "Run with this match seed instead of each file's", cxxopts::value<std::string>());
     options.parse_positional({"files"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("files")) throw UsageError("no scenario file given");
 
+    std::optional<std::uint64_t> seed;
+    if (args.count("seed")) seed = flagSeed(args, "seed");
+    std::vector<std::string> report_folders;  // used in this run: each report gets its own
     std::vector<ScenarioOutcome> outcomes;
     bool bad = false, failed = false;
     for (const std::string& file : args["files"].as<std::vector<std::string>>()) {
       ScenarioOutcome o{file, std::filesystem::path(file).stem().string()};
       try {
         Scenario s = loadScenario(file);
-        if (args.count("seed")) s.seed = args["seed"].as<std::uint64_t>();
+        if (seed) s.seed = *seed;
         o.name = s.name;
         const ScenarioResult r = runScenario(s);
         o.passed = r.passed;
@@ -56,8 +62,17 @@ int runScenarioCommand(int argc, char** argv) {
           const auto& f = r.expectations[*r.failed];
           o.failure = f.section + ": " + f.description + ": " + f.detail;
           if (args.count("report")) {
-            const auto dir = std::filesystem::path(args["report"].as<std::string>()) / s.name;
-            std::printf("  report: %s\n", writeFailureReport(s, r, dir.string()).c_str());
+            // The folder comes from the file name and the sanitised name, never a path from the
+            // file's content; staged, then swapped in for this scenario's previous report.
+            const auto dir = std::filesystem::path(args["report"].as<std::string>()) /
+                             reportFolderName(file, s.name, report_folders);
+            OutputDir staged(dir, "--report", {}, false);
+            writeFailureReport(s, r, staged.staging().string());
+            for (const auto& e : std::filesystem::directory_iterator(dir)) {
+              if (e.path() != staged.staging()) std::filesystem::remove_all(e.path());
+            }
+            staged.commit();
+            std::printf("  report: %s\n", (dir / "index.html").string().c_str());
           }
         }
       } catch (const std::invalid_argument& e) {

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
 #include "vsss/sim/random.h"
 #include "vsss/sim/world.h"
 
@@ -39,24 +40,24 @@ int runSim(int argc, char** argv) {
   return guarded("sim", [&] {
     cxxopts::Options options("vsss sim",
                              "Run the physics world alone with a built-in wheel policy");
-    options.add_options()("seconds", "Simulated seconds (> 0)",
-                          cxxopts::value<double>()->default_value("600"))(
+    options.add_options()("seconds", "Simulated seconds, in (0, 3600]",
+                          cxxopts::value<std::string>()->default_value("600"))(
         "seed", "Seed of the policy's random numbers",
-        cxxopts::value<std::uint64_t>()->default_value("1"))(
+        cxxopts::value<std::string>()->default_value("1"))(
         "policy", "Wheel policy: random, idle or spin",
         cxxopts::value<std::string>()->default_value("random"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
 
-    const double seconds = args["seconds"].as<double>();
+    const double seconds = flagNumber(args, "seconds", limits::kSimSeconds);
+    const std::uint64_t seed = flagSeed(args, "seed");
     const std::string policy = args["policy"].as<std::string>();
-    if (!(seconds > 0.0)) throw UsageError("--seconds must be > 0");
     if (policy != "random" && policy != "idle" && policy != "spin") {
       throw UsageError("unknown policy '" + policy + "' (random, idle, spin)");
     }
 
     sim::World world;
-    sim::Rng rng(args["seed"].as<std::uint64_t>());
+    sim::Rng rng(seed);
     const auto ticks = static_cast<std::int64_t>(seconds / world.config().dt + 0.5);
     const double top = world.config().robot.max_wheel_speed;
     Commands commands{};
@@ -75,7 +76,7 @@ int runSim(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto& s = world.state();
     std::printf("simulated %.1f s (%" PRId64 " ticks), policy %s, seed %" PRIu64 "\n", s.time,
-                s.tick, policy.c_str(), args["seed"].as<std::uint64_t>());
+                s.tick, policy.c_str(), seed);
     std::printf("goals: %d (blue %d, yellow %d)\n", goals, s.score.blue, s.score.yellow);
     std::printf("state hash: %016" PRIx64 "\n", sim::hashState(s));
     std::printf("real-time factor: %.0fx (%.2f us per tick)\n", s.time / wall,

@@ -1,6 +1,8 @@
 // vsss tournament: many games between two policies in parallel, with statistics and a report.
 #include <unistd.h>
 
+#include <csignal>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +13,8 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
+#include "vsss/app/output_dir.h"
 #include "vsss/app/tournament.h"
 
 namespace vsss::app {
@@ -83,18 +87,55 @@ class Progress {
   int wins_ = 0, ties_ = 0, losses_ = 0;
 };
 
-// Fails before any game is played if the results could not be saved.
-void prepareOutput(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw UsageError("--out " + dir + ": cannot create the directory" +
-                     (ec ? " (" + ec.message() + ")" : ""));
+// SIGINT/SIGTERM: no new game starts; the games in hand finish and are saved. A second signal
+// has the default effect (the handler resets itself), and the directory keeps its old files.
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);  // safe to store from a signal handler
+
+extern "C" void onInterrupt(int) {
+  g_interrupted.store(true);
+  constexpr char kNote[] =
+      "\nvsss tournament: interrupted: finishing the games in hand, then saving them "
+      "(again to abort)\n";
+  [[maybe_unused]] const auto n = write(STDERR_FILENO, kNote, sizeof kNote - 1);
+}
+
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupted.store(false);
+    struct sigaction a {};
+    a.sa_handler = onInterrupt;
+    a.sa_flags = SA_RESETHAND;
+    sigemptyset(&a.sa_mask);
+    sigaction(SIGINT, &a, &old_int_);
+    sigaction(SIGTERM, &a, &old_term_);
   }
-  const auto probe = std::filesystem::path(dir) / "games.jsonl";
-  if (!std::ofstream(probe, std::ios::binary)) {
-    throw UsageError("--out " + dir + ": cannot write " + probe.string());
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
   }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+// The games already in `dir` from an interrupted run of the same tournament and shard (a rerun
+// resumes it), or none. Another run's files are refused unless --force removes them.
+std::vector<GameRecord> resumable(const std::string& dir, const TournamentSettings& s,
+                                  const Shard& shard, bool force) {
+  if (ownFilesIn(dir, kTournamentFiles).empty()) return {};
+  try {
+    TournamentDir there = readTournament(dir, true);
+    if (there.settings == s && there.shard == shard) return std::move(there.games);
+  } catch (const std::invalid_argument&) {
+    // Not a readable run of this tournament: another run's files.
+  }
+  refuseOtherRun(dir, "--out", kTournamentFiles, force);
+  return {};
 }
 
 }  // namespace
@@ -108,18 +149,19 @@ int runTournament(int argc, char** argv) {
     options.add_options()("blue", "The first policy (it wears blue in even games)",
                           cxxopts::value<std::string>())("yellow", "The second policy",
                                                          cxxopts::value<std::string>())(
-        "games", "Number of games, >= 1", cxxopts::value<int>()->default_value("250"))(
-        "jobs", "Games played at once, >= 1",
-        cxxopts::value<int>()->default_value(std::to_string(cores)))(
-        "seed", "Tournament seed", cxxopts::value<std::uint64_t>()->default_value("1"))(
-        "out", "Output directory", cxxopts::value<std::string>())(
+        "games", "Number of games, 1..100000", cxxopts::value<std::string>()->default_value("250"))(
+        "jobs", "Games played at once, 1..256",
+        cxxopts::value<std::string>()->default_value(std::to_string(cores)))(
+        "seed", "Tournament seed", cxxopts::value<std::string>()->default_value("1"))(
+        "out", "Output directory (a rerun into it resumes an interrupted run)",
+        cxxopts::value<std::string>())("force", "Replace another tournament's files in --out")(
         "shard", "Play only games i with i % N == K (K/N)", cxxopts::value<std::string>())(
-        "duration", "Seconds of play per game (two halves), > 0",
-        cxxopts::value<double>()->default_value("600"))(
-        "vision-noise", "Gaussian vision noise on positions, m (>= 0)",
-        cxxopts::value<double>()->default_value("0.002"))(
-        "heading-noise", "Gaussian vision noise on headings, rad (>= 0)",
-        cxxopts::value<double>()->default_value("0.01"));
+        "duration", "Seconds of play per game (two halves), in (0, 1200]",
+        cxxopts::value<std::string>()->default_value("600"))(
+        "vision-noise", "Gaussian vision noise on positions, m, in [0, 0.1]",
+        cxxopts::value<std::string>()->default_value("0.002"))(
+        "heading-noise", "Gaussian vision noise on headings, rad, in [0, pi]",
+        cxxopts::value<std::string>()->default_value("0.01"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     for (const char* required : {"blue", "yellow", "out"}) {
@@ -128,28 +170,47 @@ int runTournament(int argc, char** argv) {
     TournamentSettings s;
     s.first = args["blue"].as<std::string>();
     s.second = args["yellow"].as<std::string>();
-    s.games = args["games"].as<int>();
-    s.seed = args["seed"].as<std::uint64_t>();
-    s.duration = args["duration"].as<double>();
-    s.vision_noise = args["vision-noise"].as<double>();
-    s.heading_noise = args["heading-noise"].as<double>();
+    s.games = static_cast<int>(flagWhole(args, "games", 1, limits::kMaxGames, "games"));
+    s.seed = flagSeed(args, "seed");
+    s.duration = flagNumber(args, "duration", limits::kGameSeconds);
+    s.vision_noise = flagNumber(args, "vision-noise", limits::kVisionNoise);
+    s.heading_noise = flagNumber(args, "heading-noise", limits::kHeadingNoise);
     validate(s);
-    const int jobs = args["jobs"].as<int>();
-    if (jobs < 1) throw UsageError("--jobs must be >= 1");
+    const int jobs = static_cast<int>(flagWhole(args, "jobs", 1, limits::kMaxJobs, "threads"));
     const Shard shard = args.count("shard") ? parseShard(args["shard"].as<std::string>()) : Shard{};
     const std::string out = args["out"].as<std::string>();
-    prepareOutput(out);
+    // Fails before any game is played if the results could not be saved.
+    std::vector<GameRecord> games = resumable(out, s, shard, args.count("force") > 0);
+    OutputDir dir(out, "--out", {}, false);
 
-    const std::vector<int> indices = shardGames(s.games, shard);
-    if (indices.empty()) {
+    const std::vector<int> all = shardGames(s.games, shard);
+    if (all.empty()) {
       std::cerr << "vsss tournament: shard " << shard.index << "/" << shard.count << " of "
                 << s.games << " games is empty\n";
     }
+    if (!games.empty()) {
+      std::cerr << "vsss tournament: resuming " << out << ": " << games.size() << " of "
+                << all.size() << " games already played\n";
+    }
+    const std::vector<int> indices(all.begin() + static_cast<std::ptrdiff_t>(games.size()),
+                                   all.end());
     Progress progress(s, indices.size());
-    const std::vector<GameRecord> games =
-        playGames(s, indices, jobs, [&](const GameRecord& g) { progress(g); });
+    std::vector<GameRecord> played;
+    {
+      const InterruptGuard guard;
+      played = playGames(
+          s, indices, jobs, [&](const GameRecord& g) { progress(g); }, &g_interrupted);
+    }
+    games.insert(games.end(), played.begin(), played.end());
     const double wall = progress.elapsed();
-    writeTournament(out, s, shard, games, RunInfo{jobs, wall});
+    writeTournament(dir.staging().string(), s, shard, games, RunInfo{jobs, wall});
+    dir.commit();
+    if (games.size() < all.size()) {
+      std::cerr << "vsss tournament: interrupted: saved " << games.size() << " of " << all.size()
+                << " games in " << out
+                << "; run the same command again to play the rest (it resumes)\n";
+      return kExitInterrupted;
+    }
 
     double simulated = 0.0;  // s
     for (const auto& g : games) simulated += g.time;

@@ -9,8 +9,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "vsss/app/input.h"
 #include "vsss/app/policies.h"
 #include "vsss/app/scenario.h"
+#include "vsss/sim/state_limits.h"
 #include "vsss/sim/world.h"
 
 namespace vsss::app {
@@ -19,6 +21,14 @@ namespace {
 using strategy::Role;
 
 constexpr double kDegrees = sim::kPi / 180.0;
+
+// Ranges of the numbers a scenario holds (docs/INPUT.md), by what a VSSS game can mean.
+constexpr double kMaxSeconds = 1200.0;      // s: a 10-minute game plus overtime
+constexpr double kMaxHeadingDeg = 720.0;    // degrees: two turns either way
+constexpr double kMaxWheel = 50.0;          // rad/s: the motor limit (sim_config.h)
+constexpr double kMaxPositionSd = 0.1;      // m: 10 cm of vision noise is already no vision
+constexpr double kMaxHeadingSd = sim::kPi;  // rad
+constexpr double kMaxCoordinate = 2.0;      // m: region bounds; the field is 1.5 x 1.3 m
 
 class Reader {
  public:
@@ -57,17 +67,21 @@ class Reader {
   double number(const YAML::Node& n, const char* what) const {
     if (!n.IsScalar()) fail(n, std::string(what) + " must be a number");
     const std::string& s = n.Scalar();
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) {
+    try {  // strict: decimal, whole text, finite (no hex, .inf, .nan)
+      return parseNumber(s, what, {-1e300, 1e300, ""});
+    } catch (const std::invalid_argument&) {
       fail(n, std::string(what) + " must be a number, not '" + s + "'");
     }
+  }
+  double inRange(const YAML::Node& n, const char* what, const NumberRange& range) const {
+    const double v = number(n, what);
+    const bool inside = (range.above ? v > range.lo : v >= range.lo) && v <= range.hi;
+    if (!inside) fail(n, std::string(what) + " must be " + describe(range));
     return v;
   }
-  double nonNegative(const YAML::Node& n, const char* what) const {
-    const double v = number(n, what);
-    if (v < 0) fail(n, std::string(what) + " must be >= 0");
-    return v;
+  // A time in a scenario, s.
+  double seconds(const YAML::Node& n, const char* what) const {
+    return inRange(n, what, {0.0, kMaxSeconds, "s"});
   }
   int integer(const YAML::Node& n, const char* what, int lo, int hi) const {
     const double v = number(n, what);
@@ -90,24 +104,39 @@ class Reader {
                 "' (Goalkeeper, Striker, Assistant, Fullback, Wingback, PenaltyKicker, "
                 "PenaltyDefender)");
   }
-  std::vector<double> numbers(const YAML::Node& n, const char* what, std::size_t lo,
-                              std::size_t hi) const {
+  std::vector<double> numbers(const YAML::Node& n, const char* what, std::size_t lo, std::size_t hi,
+                              const NumberRange& range = {-1e300, 1e300, ""}) const {
     if (!n.IsSequence() || n.size() < lo || n.size() > hi) {
       fail(n, std::string(what) + " must be a list of " + std::to_string(lo) +
                   (hi > lo ? " or " + std::to_string(hi) : std::string()) + " numbers");
     }
     std::vector<double> out;
-    for (const auto& v : n) out.push_back(number(v, what));
+    for (const auto& v : n) out.push_back(inRange(v, what, range));
     return out;
   }
-  sim::Vec2 vec(const YAML::Node& n, const char* what) const {
-    const auto v = numbers(n, what, 2, 2);
+  sim::Vec2 vec(const YAML::Node& n, const char* what,
+                const NumberRange& range = {-kMaxCoordinate, kMaxCoordinate, "m"}) const {
+    const auto v = numbers(n, what, 2, 2, range);
     return {v[0], v[1]};
+  }
+  // A ball velocity, m/s: each component, then the speed, within the world's limit.
+  sim::Vec2 velocity(const YAML::Node& n, const char* what) const {
+    constexpr double kMax = sim::StateLimits::kMaxBallSpeed;
+    const sim::Vec2 v = vec(n, what, {-kMax, kMax, "m/s"});
+    if (std::hypot(v.x, v.y) > kMax) {
+      fail(n, std::string(what) + " is faster than the " + std::to_string(int(kMax)) +
+                  " m/s a ball can move");
+    }
+    return v;
   }
   // [x, y] or [x, y, heading in degrees]
   sim::Pose pose(const YAML::Node& n, const char* what) const {
     const auto v = numbers(n, what, 2, 3);
-    return {{v[0], v[1]}, v.size() == 3 ? v[2] * kDegrees : 0.0};
+    const sim::Vec2 p{v[0], v[1]};
+    if (v.size() == 3 && std::fabs(v[2]) > kMaxHeadingDeg) {
+      fail(n[2], "a heading must be in [-720, 720] degrees");
+    }
+    return {p, v.size() == 3 ? v[2] * kDegrees : 0.0};
   }
   void inField(const YAML::Node& n, sim::Vec2 p, const char* what) const {
     if (!field_.contains(p)) {
@@ -123,7 +152,7 @@ class Reader {
     } else {
       keys(n, "the ball", {"position", "velocity"});
       b.position = vec(need(n, "position", "the ball"), "the ball's position");
-      if (n["velocity"]) b.velocity = vec(n["velocity"], "the ball's velocity");
+      if (n["velocity"]) b.velocity = velocity(n["velocity"], "the ball's velocity (m/s)");
     }
     inField(n, b.position, "the ball");
     return b;
@@ -200,6 +229,11 @@ TeamSetup readTeam(const Reader& r, const YAML::Node& n, const std::string& dir)
     if (t.policy != "bt") r.fail(n["tree"], "only a bt team takes a tree");
     const std::filesystem::path p(r.text(n["tree"], "a tree file"));
     t.tree = p.is_absolute() ? p.string() : (std::filesystem::path(dir) / p).string();
+    try {  // a regular file below the cap: never a device or FIFO that reads for ever
+      checkInputFile(t.tree, kMaxTreeBytes);
+    } catch (const std::invalid_argument& e) {
+      r.fail(n["tree"], std::string("the tree file ") + e.what());
+    }
   }
   if (n["script"]) {
     if (t.policy != "scripted") r.fail(n["script"], "only a scripted team takes a script");
@@ -207,8 +241,9 @@ TeamSetup readTeam(const Reader& r, const YAML::Node& n, const std::string& dir)
     if (!script.IsSequence()) r.fail(script, "a script must be a list of {at, robot, wheels}");
     for (const auto& row : script) {
       r.keys(row, "a script row", {"at", "robot", "wheels"});
-      const auto w = r.numbers(r.need(row, "wheels", "a script row"), "wheels (rad/s)", 2, 2);
-      t.script.push_back({r.nonNegative(r.need(row, "at", "a script row"), "at"),
+      const auto w = r.numbers(r.need(row, "wheels", "a script row"), "wheels (rad/s)", 2, 2,
+                               {-kMaxWheel, kMaxWheel, "rad/s"});
+      t.script.push_back({r.seconds(r.need(row, "at", "a script row"), "at (s)"),
                           r.integer(r.need(row, "robot", "a script row"), "robot", 0, 2),
                           {w[0], w[1]}});
     }
@@ -258,7 +293,7 @@ TimelineEvent readEvent(const Reader& r, const YAML::Node& n) {
          {"at", "referee", "kick", "teleport_ball", "teleport_robot", "switch_off", "switch_on"});
   TimelineEvent e;
   e.spot = r.spot(n);
-  e.at = r.nonNegative(r.need(n, "at", "a timeline event"), "at");
+  e.at = r.seconds(r.need(n, "at", "a timeline event"), "at (s)");
   int actions = 0;
   if (n["referee"]) {
     ++actions;
@@ -268,7 +303,7 @@ TimelineEvent readEvent(const Reader& r, const YAML::Node& n) {
   if (n["kick"]) {
     ++actions;
     e.kind = TimelineEvent::Kind::Kick;
-    e.ball.velocity = r.vec(n["kick"], "a kick's velocity (m/s)");
+    e.ball.velocity = r.velocity(n["kick"], "a kick's velocity (m/s)");
   }
   if (n["teleport_ball"]) {
     ++actions;
@@ -312,7 +347,7 @@ Condition readCondition(const Reader& r, const YAML::Node& n, const std::string&
     const std::string key = kv.first.Scalar();
     if (key == "within") {
       if (!eventually) r.fail(kv.first, "'within' belongs to eventually goals only");
-      c.within = r.nonNegative(kv.second, "within (s)");
+      c.within = r.seconds(kv.second, "within (s)");
       if (c.within > s.time_limit) r.fail(kv.second, "within is past the scenario's time_limit");
       continue;
     }
@@ -418,15 +453,31 @@ Condition readCondition(const Reader& r, const YAML::Node& n, const std::string&
 
 }  // namespace
 
+namespace {
+
+Scenario parseRoot(const YAML::Node& root, const std::string& file);
+
+}  // namespace
+
 Scenario parseScenario(const std::string& text, const std::string& file) {
-  Reader r(file);
   YAML::Node root;
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
+    root = loadYamlDocument(text, file);  // one document, no duplicate keys
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(e.what());
+  }
+  try {
+    return parseRoot(root, file);
+  } catch (const YAML::Exception& e) {  // a shape the checks above did not foresee: still bad input
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
                         std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+}
+
+namespace {
+
+Scenario parseRoot(const YAML::Node& root, const std::string& file) {
+  Reader r(file);
   if (!root.IsMap()) throw ScenarioError(file + ":1:1: a scenario must be a mapping");
   r.keys(root, "a scenario",
          {"name", "description", "seed", "time_limit", "teams", "sides", "start", "referee",
@@ -457,8 +508,8 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
     if (ref.IsMap()) {
       r.keys(ref, "referee", {"mode", "half_duration"});
       if (ref["half_duration"])
-        s.half_duration = r.number(ref["half_duration"], "half_duration (s)");
-      if (!(s.half_duration > 0)) r.fail(ref["half_duration"], "half_duration must be > 0");
+        s.half_duration =
+            r.inRange(ref["half_duration"], "half_duration", {0.0, kMaxSeconds, "s", true});
     }
     const std::string m = r.text(mode, "the referee mode");
     if (m != "automatic" && m != "scripted")
@@ -467,8 +518,10 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   }
   if (const YAML::Node v = root["vision"]) {
     r.keys(v, "vision", {"position_sd", "heading_sd", "latency_ticks"});
-    if (v["position_sd"]) s.vision.position_sd = r.nonNegative(v["position_sd"], "position_sd (m)");
-    if (v["heading_sd"]) s.vision.heading_sd = r.nonNegative(v["heading_sd"], "heading_sd (rad)");
+    if (v["position_sd"])
+      s.vision.position_sd = r.inRange(v["position_sd"], "position_sd", {0.0, kMaxPositionSd, "m"});
+    if (v["heading_sd"])
+      s.vision.heading_sd = r.inRange(v["heading_sd"], "heading_sd", {0.0, kMaxHeadingSd, "rad"});
     if (v["latency_ticks"])
       s.vision.latency_ticks = r.integer(v["latency_ticks"], "latency_ticks", 0, 60);
   }
@@ -497,12 +550,16 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   return s;
 }
 
+}  // namespace
+
 Scenario loadScenario(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw ScenarioError(file + ": cannot read the scenario file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), file);
+  std::string text;
+  try {
+    text = readInputFile(file, kMaxScenarioBytes);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(std::string(e.what()) + " (a scenario file)");
+  }
+  return parseScenario(text, file);
 }
 
 }  // namespace vsss::app

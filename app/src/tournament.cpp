@@ -174,17 +174,23 @@ GameRecord playGame(const TournamentSettings& s, const GamePlan& plan) {
 }
 
 std::vector<GameRecord> playGames(const TournamentSettings& s, const std::vector<int>& indices,
-                                  int jobs, const GameDone& done) {
+                                  int jobs, const GameDone& done, const std::atomic<bool>* stop) {
   if (jobs < 1) throw std::invalid_argument("jobs must be >= 1");
   std::vector<GameRecord> out(indices.size());
   const std::size_t n = indices.size();
   // Workers take the next unplayed position; each writes only its own slot, so the result is the
   // same for any number of threads.
-  std::atomic<std::size_t> next{0};
-  std::mutex mutex;  // guards `failure` and serialises `done`
+  std::size_t next = 0;  // the next position to play, taken under `mutex`
+  bool stopped = false;  // `*stop` was seen: no position is taken after that
+  std::mutex mutex;      // guards `next`, `stopped`, `failure` and serialises `done`
   std::exception_ptr failure;
+  auto take = [&] {
+    const std::lock_guard lock(mutex);
+    if (stop != nullptr && stop->load()) stopped = true;
+    return stopped || next >= n ? n : next++;
+  };
   auto worker = [&] {
-    for (std::size_t k = next.fetch_add(1); k < n; k = next.fetch_add(1)) {
+    for (std::size_t k = take(); k < n; k = take()) {
       try {
         GameRecord g = playGame(s, planGame(s, indices[k]));
         const std::lock_guard lock(mutex);
@@ -193,7 +199,7 @@ std::vector<GameRecord> playGames(const TournamentSettings& s, const std::vector
       } catch (...) {
         const std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
-        next.store(n);  // the others stop after their current game
+        next = n;  // the others stop after their current game
       }
     }
   };
@@ -205,6 +211,7 @@ std::vector<GameRecord> playGames(const TournamentSettings& s, const std::vector
     for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
   }
   if (failure) std::rethrow_exception(failure);
+  out.resize(next);  // every position taken was played: all of them, or the prefix before a stop
   return out;
 }
 

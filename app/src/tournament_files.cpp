@@ -1,12 +1,16 @@
 // A tournament directory: the manifest and games.jsonl, read back and merged from shards.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "vsss/app/input.h"
+#include "vsss/app/policies.h"
 #include "vsss/app/text_file.h"
 #include "vsss/app/tournament.h"
 
@@ -27,16 +31,69 @@ Json settingsJson(const TournamentSettings& s) {
           {"heading_noise", s.heading_noise}};
 }
 
+// Strict fields: nlohmann's get<int>() narrows 4294967300 to 4 and 4.7 to 4; these do not.
+std::int64_t wholeAt(const Json& j, const char* key, std::int64_t lo, std::int64_t hi) {
+  const Json& v = j.at(key);
+  const bool whole =
+      v.is_number_integer() &&
+      (!v.is_number_unsigned() || v.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi));
+  if (!whole || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi) {
+    throw std::invalid_argument("'" + std::string(key) + "' is " + v.dump() +
+                                ", not a whole number in " + std::to_string(lo) + ".." +
+                                std::to_string(hi));
+  }
+  return v.get<std::int64_t>();
+}
+
+double numberAt(const Json& j, const char* key, const NumberRange& range) {
+  const Json& v = j.at(key);
+  const double x = v.is_number() ? v.get<double>() : std::nan("");
+  const bool inside = (range.above ? x > range.lo : x >= range.lo) && x <= range.hi;
+  if (!v.is_number() || !inside) {
+    throw std::invalid_argument("'" + std::string(key) + "' is " + v.dump() + ", not a number " +
+                                describe(range));
+  }
+  return x;
+}
+
+std::string policyAt(const Json& j, const char* key) {
+  const std::string name = j.at(key).get<std::string>();
+  const auto names = policyNames();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    throw std::invalid_argument("'" + std::string(key) + "' names an unknown policy '" + name +
+                                "'");
+  }
+  return name;
+}
+
 TournamentSettings settingsFrom(const Json& j) {
   TournamentSettings s;
-  s.first = j.at("first").get<std::string>();
-  s.second = j.at("second").get<std::string>();
-  s.games = j.at("games").get<int>();
+  s.first = policyAt(j, "first");
+  s.second = policyAt(j, "second");
+  s.games = static_cast<int>(wholeAt(j, "games", 1, limits::kMaxGames));
+  if (!j.at("seed").is_number_unsigned()) {
+    throw std::invalid_argument("'seed' is " + j.at("seed").dump() +
+                                ", not a whole number in 0..18446744073709551615");
+  }
   s.seed = j.at("seed").get<std::uint64_t>();
-  s.duration = j.at("duration").get<double>();
-  s.vision_noise = j.at("vision_noise").get<double>();
-  s.heading_noise = j.at("heading_noise").get<double>();
+  s.duration = numberAt(j, "duration", limits::kGameSeconds);
+  s.vision_noise = numberAt(j, "vision_noise", limits::kVisionNoise);
+  s.heading_noise = numberAt(j, "heading_noise", limits::kHeadingNoise);
   return s;
+}
+
+// Parses JSON refusing a key given twice in one object (nlohmann keeps the last silently).
+Json parseStrict(const std::string& text) {
+  std::vector<std::set<std::string>> open;  // the keys seen in each enclosing object
+  return Json::parse(text, [&](int, Json::parse_event_t event, Json& parsed) {
+    if (event == Json::parse_event_t::object_start) open.emplace_back();
+    if (event == Json::parse_event_t::object_end && !open.empty()) open.pop_back();
+    if (event == Json::parse_event_t::key && !open.empty() &&
+        !open.back().insert(parsed.get<std::string>()).second) {
+      throw std::invalid_argument("duplicate key '" + parsed.get<std::string>() + "'");
+    }
+    return true;
+  });
 }
 
 std::string shardText(const Shard& s) {
@@ -62,21 +119,29 @@ void writeTournament(const std::string& dir, const TournamentSettings& s, const 
   writeTournamentReport(dir, s, shard, games, run);
 }
 
-TournamentDir readTournament(const std::string& dir) {
+TournamentDir readTournament(const std::string& dir, bool allow_partial) {
   const std::filesystem::path in(dir);
   const std::string manifest_path = (in / "tournament.json").string();
   TournamentDir t;
   t.path = dir;
+  std::size_t games_here = 0;
   {
-    std::ifstream file(manifest_path);
-    if (!file) throw std::invalid_argument(manifest_path + ": cannot read (not a tournament?)");
+    std::string text;
     try {
-      const Json j = Json::parse(file);
+      text = readInputFile(manifest_path, kMaxManifestBytes);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string(e.what()) + " (not a tournament directory?)");
+    }
+    try {
+      const Json j = parseStrict(text);
       if (j.at("format").get<std::string>() != kManifestFormat) {
         throw std::invalid_argument("unknown format '" + j.at("format").get<std::string>() + "'");
       }
       t.settings = settingsFrom(j.at("settings"));
-      t.shard = {j.at("shard").at("index").get<int>(), j.at("shard").at("count").get<int>()};
+      const Json& shard = j.at("shard");
+      t.shard = {static_cast<int>(wholeAt(shard, "index", 0, limits::kMaxGames - 1)),
+                 static_cast<int>(wholeAt(shard, "count", 1, limits::kMaxGames))};
+      games_here = static_cast<std::size_t>(wholeAt(j, "games_here", 0, limits::kMaxGames));
     } catch (const nlohmann::json::exception& e) {
       throw std::invalid_argument(manifest_path + ": " + e.what());
     } catch (const std::invalid_argument& e) {
@@ -88,10 +153,14 @@ TournamentDir readTournament(const std::string& dir) {
     }
   }
 
-  const std::string games_path = (in / "games.jsonl").string();
-  std::ifstream file(games_path);
-  if (!file) throw std::invalid_argument(games_path + ": cannot read");
   const std::vector<int> expected = shardGames(t.settings.games, t.shard);
+  if (games_here > expected.size()) {
+    throw std::invalid_argument(manifest_path + ": games_here " + std::to_string(games_here) +
+                                " is more than the " + std::to_string(expected.size()) +
+                                " games of shard " + shardText(t.shard));
+  }
+  const std::string games_path = (in / "games.jsonl").string();
+  std::istringstream file(readInputFile(games_path, kMaxGamesBytes));
   std::string line;
   for (int number = 1; std::getline(file, line); ++number) {
     const std::string where = games_path + ":" + std::to_string(number);
@@ -112,9 +181,15 @@ TournamentDir readTournament(const std::string& dir) {
     }
     t.games.push_back(std::move(g));
   }
-  if (t.games.size() != expected.size()) {
-    throw std::invalid_argument(games_path + ": " + std::to_string(t.games.size()) + " of " +
-                                std::to_string(expected.size()) + " games (an unfinished shard?)");
+  if (t.games.size() != games_here) {
+    throw std::invalid_argument(games_path + ": " + std::to_string(t.games.size()) +
+                                " games, but the manifest says " + std::to_string(games_here));
+  }
+  if (t.games.size() != expected.size() && !allow_partial) {
+    throw std::invalid_argument(
+        dir + ": an interrupted run, " + std::to_string(t.games.size()) + " of " +
+        std::to_string(expected.size()) +
+        " games; rerun its vsss tournament command with the same --out to finish it");
   }
   return t;
 }

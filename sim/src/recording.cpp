@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
+
+#include "vsss/sim/state_limits.h"
 
 namespace vsss::sim {
 namespace {
@@ -83,6 +86,20 @@ class Reader {
   [[noreturn]] void fail(const std::string& what) const {
     throw RecordingError(path_ + ": " + what);
   }
+  // Refuses a count of items of at least `min_bytes` each that the rest of the file cannot hold,
+  // before anything is allocated for them.
+  std::uint64_t fitting(const char* what, std::uint64_t min_bytes) {
+    const std::uint64_t n = count(what);
+    const auto here = in_.tellg();
+    in_.seekg(0, std::ios::end);
+    const auto end = in_.tellg();
+    in_.seekg(here);
+    if (here < 0 || end < here || n > static_cast<std::uint64_t>(end - here) / min_bytes) {
+      fail(std::string("truncated or corrupt (") + std::to_string(n) + " " + what +
+           " cannot fit in the rest of the file)");
+    }
+    return n;
+  }
 
  private:
   static constexpr std::uint32_t kMaxString = 1u << 20;
@@ -161,6 +178,33 @@ RefereeCommand readCommand(Reader& r) {
   c.half = r.enumeration<Half>(5);
   c.half_time = r.f64();
   return c;
+}
+
+// Why snapshot `k` (after `previous`, if any) is impossible, or nullopt: the world's boundary
+// (state_limits.h) plus a time that is finite and tick x dt, ticks one apart, finite targets.
+std::optional<std::string> checkSnapshot(const Snapshot& s, const Snapshot* previous, double dt) {
+  // A recording may come from another robot model: only wheel speeds no motor reaches fail.
+  SimConfig any_motor;
+  any_motor.robot.max_wheel_speed = 1000.0;  // rad/s
+  if (auto why = checkWorldState(s.world, FieldModel{}, any_motor)) return why;
+  const double expected = static_cast<double>(s.world.tick) * dt;
+  if (std::fabs(s.world.time - expected) > 1e-6 + 1e-9 * expected) {
+    return "time " + std::to_string(s.world.time) + " s is not tick x dt";
+  }
+  if (previous != nullptr && s.world.tick != previous->world.tick + 1) {
+    return std::string("ticks are not consecutive");
+  }
+  if (!std::isfinite(s.command.half_time) || std::fabs(s.command.half_time) > 1e6) {
+    return std::string("the referee command's half time is not a finite time");
+  }
+  for (const auto& team : s.targets) {
+    for (const auto& t : team) {
+      if (t && !(std::fabs(t->x) <= 10.0 && std::fabs(t->y) <= 10.0)) {  // m; NaN fails too
+        return std::string("a robot's target is not a finite point near the field");
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -243,8 +287,13 @@ Recording Recording::load(const std::string& path) {
   rec.info.blue_policy = r.str();
   rec.info.yellow_policy = r.str();
   rec.info.description = r.str();
+  if (!(rec.info.dt > 0.0 && rec.info.dt <= 1.0)) r.fail("corrupt (dt is not in (0, 1] s)");
 
-  rec.snapshots.resize(r.count("snapshots"));
+  // Bytes of the smallest snapshot, event and label change on disk.
+  constexpr std::uint64_t kMinSnapshot = 8 + 8 + 32 + 6 * 65 + 9 + 12 + 6;
+  constexpr std::uint64_t kMinEvent = 8 + 1 + 1 + 4;
+  constexpr std::uint64_t kMinLabels = 8 + 1 + 5 * 4;
+  rec.snapshots.resize(r.fitting("snapshots", kMinSnapshot));
   for (Snapshot& s : rec.snapshots) {
     s.world = readState(r);
     s.command = readCommand(r);
@@ -253,21 +302,39 @@ Recording Recording::load(const std::string& path) {
         if (r.u8() != 0) t = r.vec();
       }
     }
+    const std::size_t k = static_cast<std::size_t>(&s - rec.snapshots.data());
+    if (auto why = checkSnapshot(s, k > 0 ? &s - 1 : nullptr, rec.info.dt)) {
+      r.fail("snapshot " + std::to_string(k) + ": " + *why);
+    }
   }
-  rec.events.resize(r.count("events"));
+  // Events and label changes lie inside the recorded ticks, in order.
+  // Events and label changes are in tick order, from tick 0 to just past the last snapshot.
+  const std::int64_t end_tick = rec.snapshots.empty() ? 0 : rec.snapshots.back().world.tick + 1;
+  const auto inOrder = [&](std::int64_t tick, std::int64_t& last, const char* what) {
+    if (tick < 0 || tick > end_tick || tick < last) {
+      r.fail(std::string("corrupt (") + what + " at tick " + std::to_string(tick) +
+             " out of order or range)");
+    }
+    last = tick;
+  };
+  std::int64_t last_tick = 0;
+  rec.events.resize(r.fitting("events", kMinEvent));
   for (Event& e : rec.events) {
     e.tick = r.i64();
     e.kind = r.enumeration<EventKind>(4);
     e.team = readTeam(r);
     e.text = r.str();
+    inOrder(e.tick, last_tick, "an event");
   }
-  rec.label_changes.resize(r.count("label changes"));
+  last_tick = 0;
+  rec.label_changes.resize(r.fitting("label changes", kMinLabels));
   for (LabelChange& c : rec.label_changes) {
     c.tick = r.i64();
     c.team = r.enumeration<Team>(1);
     for (auto& l : c.labels.robots) l = r.str();
     c.labels.team_state = r.str();
     c.labels.active_path = r.str();
+    inOrder(c.tick, last_tick, "a label change");
   }
   in.read(magic, sizeof magic);
   if (in.gcount() != sizeof magic || std::memcmp(magic, kMagic, sizeof magic) != 0) {

@@ -8,6 +8,7 @@
 
 #include "drive_model.h"
 #include "overlap.h"
+#include "vsss/sim/state_limits.h"
 
 namespace vsss::sim {
 namespace {
@@ -350,6 +351,8 @@ std::optional<std::string> World::checkPlacement(const Placement& p) const {
 }
 
 void World::place(const Placement& p) {
+  if (auto why = checkPlacementLimits(p, impl_->field))
+    throw PlacementError("impossible placement: " + *why);
   if (auto why = impl_->check(p)) throw PlacementError("impossible placement: " + *why);
   impl_->applyPlacement(p);
   impl_->readState();

@@ -56,13 +56,28 @@ TEST_CASE("malformed scenario files are refused with the file, line, column and 
       {"missing_name.yaml", ":1:1: a scenario needs 'name'"},
       {"robot_out_of_range.yaml", ":8:39: robot must be a whole number from 0 to 2"},
       {"roles_for_idle.yaml", ":8:20: the blue team (idle) has no coach"},
+      // The input contract (docs/INPUT.md): each of these was accepted, hung or made NaN physics.
+      {"kick_too_fast.yaml", ":7:22: a kick's velocity (m/s) must be in [-10, 10] m/s"},
+      {"ball_velocity_absurd.yaml", ":7:42: the ball's velocity (m/s) must be in [-10, 10] m/s"},
+      {"heading_absurd.yaml", ":7:20: a heading must be in [-720, 720] degrees"},
+      {"duplicate_key.yaml", ":6:1: duplicate key 'time_limit'"},
+      {"two_documents.yaml",
+       ":10:1: a second YAML document ('---'): a file holds exactly one document"},
+      {"hex_number.yaml", ":2:13: time_limit (s) must be a number, not '0x10'"},
+      {"infinite_number.yaml", ":7:16: position_sd must be a number, not '.inf'"},
+      {"noise_absurd.yaml", ":7:16: position_sd must be in [0, 0.1] m"},
+      {"tree_device.yaml", ":4:30: the tree file /dev/zero: not a regular file (a device)"},
+      {"event_at_absurd.yaml", ":7:9: at (s) must be in [0, 1200] s"},
   };
   for (const auto& [file, message] : cases) {
     INFO(file);
     CHECK(errorOf(malformed(file)) == malformed(file) + message);
   }
   CHECK(errorOf("tests/scenario/no_such_file.yaml") ==
-        "tests/scenario/no_such_file.yaml: cannot read the scenario file");
+        "tests/scenario/no_such_file.yaml: no such file (a scenario file)");
+  // A device or FIFO is never read (it never ends): only regular files below 1 MiB.
+  CHECK_THROWS_WITH(loadScenario("/dev/zero"),
+                    "/dev/zero: not a regular file (a device) (a scenario file)");
 }
 
 TEST_CASE("every shipped scenario file parses, and there are at least 30 of them") {

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <limits>
 
 #include "vsss/sim/recording.h"
 
@@ -74,4 +75,62 @@ TEST_CASE("loading refuses a missing file, another format, another version and t
   CHECK(error().find(path + ": truncated") == 0);
   write(bytes.substr(0, bytes.size() - 3));
   CHECK(error() == path + ": truncated (the end marker is missing)");
+}
+
+TEST_CASE("loading refuses impossible numbers: NaN, infinities, bodies off the field, huge counts") {
+  const std::string path = pathFor("rec_nan.rec");
+  auto error = [&](const Recording& r) {
+    r.save(path);
+    try {
+      Recording::load(path);
+    } catch (const RecordingError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Recording r = sample();
+  r.snapshots[1].world.ball.position.x = nan;  // rendered once as "t nan..nan s", exit 0
+  CHECK(error(r) == path + ": snapshot 1: the ball has a non-finite position");
+  r = sample();
+  r.snapshots[2].world.time = inf;
+  CHECK(error(r) == path + ": snapshot 2: the world's time inf s is not a finite time >= 0");
+  r = sample();
+  r.snapshots[2].world.time = 7.0;
+  CHECK(error(r) == path + ": snapshot 2: time 7.000000 s is not tick x dt");
+  r = sample();
+  r.info.dt = nan;
+  CHECK(error(r) == path + ": corrupt (dt is not in (0, 1] s)");
+  r = sample();
+  r.snapshots[0].world.robot(Team::Yellow, 2).pose.position = {5.0, 0.0};
+  CHECK(error(r) == path + ": snapshot 0: yellow robot 2 at (5, 0) m is outside the field");
+  r = sample();
+  r.snapshots[0].world.robot(Team::Blue, 1).velocity = {1e300, 0.0};
+  CHECK(error(r) ==
+        path + ": snapshot 0: blue robot 1 moves at 1e+300 m/s, more than the 5 m/s possible");
+  r = sample();
+  r.snapshots[0].targets[0][0] = Vec2{inf, 0.0};
+  CHECK(error(r) == path + ": snapshot 0: a robot's target is not a finite point near the field");
+  r = sample();
+  r.events.push_back({99, EventKind::Note, std::nullopt, "late"});
+  CHECK(error(r) == path + ": corrupt (an event at tick 99 out of order or range)");
+
+  // A count that the file cannot hold is refused before anything is allocated for it.
+  sample().save(path);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t count_at = 8 + 4 + 8 + 8 + (4 + 2) + (4 + 3) + (4 + 6);  // after the info
+  REQUIRE(bytes[count_at] == 3);
+  bytes[count_at + 3] = 0x01;  // 2^24 + 3 snapshots: gigabytes if believed
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+  CHECK_THROWS_WITH(Recording::load(path),
+                    path + ": truncated or corrupt (16777219 snapshots cannot fit in the rest of "
+                           "the file)");
 }

@@ -22,12 +22,29 @@ class Parser {
 
   void onlyKeys(const YAML::Node& map, std::initializer_list<std::string_view> keys) const {
     if (!map.IsMap()) fail(map, "expected a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : map) {
-      const auto key = kv.first.as<std::string>();
+      const std::string key = scalarKey(kv.first, seen);
       if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
         fail(kv.first, "unknown key '" + key + "'");
       }
     }
+  }
+
+  // A mapping key: a scalar given once (yaml-cpp would keep the first of two silently).
+  std::string scalarKey(const YAML::Node& key, std::set<std::string>& seen) const {
+    if (!key.IsScalar()) fail(key, "expected a name as the key");
+    if (!seen.insert(key.Scalar()).second) fail(key, "duplicate key '" + key.Scalar() + "'");
+    return key.Scalar();
+  }
+
+  // A robot count of a composition: a whole number 1..3 (a team has three robots).
+  int robots(const YAML::Node& n) const {
+    const std::string text = n.IsScalar() ? n.Scalar() : "";
+    if (text.size() != 1 || text[0] < '1' || text[0] > '3') {
+      fail(n, "a robot count must be 1, 2 or 3");
+    }
+    return text[0] - '0';
   }
 
   const YAML::Node require(const YAML::Node& map, const char* key) const {
@@ -38,7 +55,7 @@ class Parser {
 
   Role role(const YAML::Node& n) const {
     if (!n.IsScalar()) fail(n, "expected a role name");
-    const auto name = n.as<std::string>();
+    const std::string name = n.Scalar();
     if (auto r = roleFromString(name)) return *r;
     fail(n, "unknown role '" + name + "'");
   }
@@ -66,49 +83,80 @@ const RolesSpec& RolesSpec::builtin() {
 
 RolesSpec RolesSpec::parse(const std::string& text, const std::string& source) {
   Parser p(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SpecError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                    std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
-  p.onlyKeys(root, {"roles", "coach", "groups", "inter_group"});
-  RolesSpec spec;
+  // The spec's shape; a lambda, as it fills the private members.
+  const auto parseRoot = [](const Parser& p, const YAML::Node& root) {
+    p.onlyKeys(root, {"roles", "coach", "groups", "inter_group"});
+    RolesSpec spec;
 
-  const YAML::Node roles = p.require(root, "roles");
-  std::set<Role> declared;
-  for (const auto& r : roles) declared.insert(p.role(r));
-  if (declared.size() != kRoleCount) p.fail(roles, "all seven roles must be declared");
-
-  const YAML::Node coach = p.require(root, "coach");
-  p.onlyKeys(coach, {"role", "authority"});
-  for (const auto& r : p.require(coach, "authority")) spec.authority_.push_back(p.role(r));
-
-  const YAML::Node groups = p.require(root, "groups");
-  p.onlyKeys(groups, {"attack", "defense"});
-  for (const char* name : {"attack", "defense"}) {
-    const YAML::Node g = p.require(groups, name);
-    p.onlyKeys(g, {"compositions", "intra_group"});
-    RoleGroup group{name, {}, {}};
-    for (const auto& c : p.require(g, "compositions")) {
-      if (!c.IsMap()) p.fail(c, "a composition maps roles to robot counts");
-      std::array<int, kRoleCount> counts{};
-      int total = 0;
-      for (const auto& kv : c) {
-        const int n = kv.second.as<int>();
-        if (n < 1) p.fail(kv.second, "a robot count must be >= 1");
-        counts[static_cast<int>(p.role(kv.first))] += n;
-        total += n;
-      }
-      if (total != sim::kRobotsPerTeam) p.fail(c, "a composition must place exactly 3 robots");
-      group.compositions.push_back(counts);
+    const YAML::Node roles = p.require(root, "roles");
+    if (!roles.IsSequence()) p.fail(roles, "expected a list of role names");
+    std::set<Role> declared;
+    for (const auto& r : roles) {
+      if (!declared.insert(p.role(r)).second)
+        p.fail(r, "role '" + r.Scalar() + "' is declared twice");
     }
-    if (g["intra_group"]) group.intra_group = p.pairs(g["intra_group"]);
-    spec.groups_.push_back(std::move(group));
+    if (declared.size() != kRoleCount) p.fail(roles, "all seven roles must be declared");
+
+    const YAML::Node coach = p.require(root, "coach");
+    p.onlyKeys(coach, {"role", "authority"});
+    const YAML::Node coach_role = p.require(coach, "role");
+    if (!coach_role.IsScalar() || coach_role.Scalar() != "Coach") {
+      p.fail(coach_role, "the coach's role must be 'Coach'");
+    }
+    const YAML::Node authority = p.require(coach, "authority");
+    if (!authority.IsSequence() || authority.size() == 0) {
+      p.fail(authority, "the coach's authority is a non-empty list of roles");
+    }
+    for (const auto& r : authority) {
+      const Role role = p.role(r);
+      if (std::find(spec.authority_.begin(), spec.authority_.end(), role) !=
+          spec.authority_.end()) {
+        p.fail(r, "role '" + r.Scalar() + "' is listed twice in the authority");
+      }
+      spec.authority_.push_back(role);
+    }
+
+    const YAML::Node groups = p.require(root, "groups");
+    p.onlyKeys(groups, {"attack", "defense"});
+    for (const char* name : {"attack", "defense"}) {
+      const YAML::Node g = p.require(groups, name);
+      p.onlyKeys(g, {"compositions", "intra_group"});
+      RoleGroup group{name, {}, {}};
+      const YAML::Node compositions = p.require(g, "compositions");
+      if (!compositions.IsSequence()) p.fail(compositions, "expected a list of compositions");
+      for (const auto& c : compositions) {
+        if (!c.IsMap()) p.fail(c, "a composition maps roles to robot counts");
+        std::array<int, kRoleCount> counts{};
+        int total = 0;  // at most 7 roles x 3 robots: no overflow
+        std::set<std::string> seen;
+        for (const auto& kv : c) {
+          p.scalarKey(kv.first, seen);
+          const int n = p.robots(kv.second);
+          counts[static_cast<int>(p.role(kv.first))] += n;
+          total += n;
+        }
+        if (total != sim::kRobotsPerTeam) p.fail(c, "a composition must place exactly 3 robots");
+        group.compositions.push_back(counts);
+      }
+      if (g["intra_group"]) group.intra_group = p.pairs(g["intra_group"]);
+      spec.groups_.push_back(std::move(group));
+    }
+    spec.inter_group_ = p.pairs(p.require(root, "inter_group"));
+    return spec;
+  };
+  const auto where = [&](const YAML::Mark& m) {
+    return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
+  };
+  try {
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.empty()) throw SpecError(source + ":1:1: empty (no YAML document)");
+    if (docs.size() > 1) {
+      p.fail(docs[1], "a second YAML document ('---'): the spec is exactly one document");
+    }
+    return parseRoot(p, docs.front());
+  } catch (const YAML::Exception& e) {
+    throw SpecError(where(e.mark) + e.msg);
   }
-  spec.inter_group_ = p.pairs(p.require(root, "inter_group"));
-  return spec;
 }
 
 const RoleGroup* RolesSpec::groupOf(const RoleAssignment& a) const {

@@ -10,9 +10,10 @@ namespace vsss::app {
 
 // Exit codes of every subcommand (docs/CLI.md).
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitCheckFailed = 1;  // a scenario expectation or assertion failed
-inline constexpr int kExitBadInput = 2;     // bad usage, bad flag value, malformed input file
-inline constexpr int kExitInternal = 3;     // a bug: an exception nobody expected
+inline constexpr int kExitCheckFailed = 1;    // a scenario expectation or assertion failed
+inline constexpr int kExitBadInput = 2;       // bad usage, bad flag value, malformed input file
+inline constexpr int kExitInternal = 3;       // a bug: an exception nobody expected
+inline constexpr int kExitInterrupted = 130;  // SIGINT/SIGTERM: partial results saved (128 + 2)
 
 // Bad usage or a bad value on the command line.
 struct UsageError : std::invalid_argument {

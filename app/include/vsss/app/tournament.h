@@ -6,6 +6,7 @@
 // Every result is from the point of view of the *first* named policy (`--blue`), whatever colour
 // it wears in a game: the policies swap colours inside each pair of games.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -97,9 +98,11 @@ using GameDone = std::function<void(const GameRecord&)>;
 
 // Plays the games `indices` on `jobs` threads (>= 1) and returns their records in the order of
 // `indices`, whatever order they finish in. The first exception from a game stops the others
-// and is rethrown.
+// and is rethrown. Once `*stop` is true no game starts; the games in hand finish and the result
+// is the finished prefix of `indices` (an interrupted run that a rerun resumes).
 std::vector<GameRecord> playGames(const TournamentSettings& s, const std::vector<int>& indices,
-                                  int jobs, const GameDone& done = {});
+                                  int jobs, const GameDone& done = {},
+                                  const std::atomic<bool>* stop = nullptr);
 
 // One line of games.jsonl (no newline) and back. gameFromJson throws std::invalid_argument for
 // a line this version did not write.
@@ -166,14 +169,16 @@ void writeTournamentReport(const std::string& dir, const TournamentSettings& s, 
                            const std::vector<GameRecord>& games, const std::optional<RunInfo>& run);
 
 // Reads a directory written by writeTournament. Throws std::invalid_argument naming the file
-// (and line) on a missing or malformed file, or games that do not match the manifest's shard.
+// (and line) on a missing or malformed file, or games that do not match the manifest's shard;
+// also on an interrupted run (fewer games than the shard has) unless `allow_partial`, when the
+// games are the first ones of the shard.
 struct TournamentDir {
   std::string path;  // as given to readTournament
   TournamentSettings settings;
   Shard shard;
   std::vector<GameRecord> games;
 };
-TournamentDir readTournament(const std::string& dir);
+TournamentDir readTournament(const std::string& dir, bool allow_partial = false);
 
 // Combines shard directories into what a single run would hold. Throws std::invalid_argument
 // for shards of different tournaments, overlapping or missing shards.

@@ -1,0 +1,100 @@
+#!/bin/sh
+# cli_outputs_check.sh VSSS CASE: the "nothing lost" and "reports stay inside" cases of
+# docs/INPUT.md, each a short script over real runs. Runs from the source root; exits 1 with the
+# reason on the first failed check.
+vsss=$1 case=$2
+cd "$(dirname "$0")/../.." || exit 1
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+tourn() { timeout 300 "$vsss" tournament --blue bt --yellow fsm --duration 20 "$@"; }
+
+case $case in
+tournament-refuses-another-run)
+  tourn --games 2 --seed 1 --out "$tmp/t" 2>/dev/null || fail "first run"
+  cp "$tmp/t/games.jsonl" "$tmp/old.jsonl"
+  tourn --games 2 --seed 2 --out "$tmp/t" 2>"$tmp/err"
+  [ $? -eq 2 ] || fail "another tournament into the same --out must exit 2"
+  grep -q "already holds another run's files (games.jsonl, goal_difference.png" "$tmp/err" ||
+    fail "the refusal must say what is there: $(cat "$tmp/err")"
+  cmp -s "$tmp/t/games.jsonl" "$tmp/old.jsonl" || fail "the old games.jsonl was changed"
+  tourn --games 2 --seed 2 --out "$tmp/t" --force 2>/dev/null || fail "--force must replace it"
+  cmp -s "$tmp/t/games.jsonl" "$tmp/old.jsonl" && fail "--force kept the old games"
+  [ -z "$(find "$tmp/t" -name '.partial-*')" ] || fail "a staging directory was left behind"
+  ;;
+tournament-interrupt-resumes)
+  # One job; SIGINT once the first game is done: the game in hand finishes, the rest are not
+  # played, and a rerun plays exactly what is missing, giving the uninterrupted run's files.
+  tourn --games 6 --seed 3 --jobs 1 --out "$tmp/full" 2>/dev/null || fail "uninterrupted run"
+  tourn --games 6 --seed 3 --jobs 1 --out "$tmp/t" 2>"$tmp/err" &
+  pid=$!
+  for _ in $(seq 600); do
+    grep -q "1/6 games" "$tmp/err" 2>/dev/null && break
+    sleep 0.1
+  done
+  kill -INT $pid
+  wait $pid
+  code=$?
+  [ $code -eq 130 ] || fail "an interrupted tournament exits 130, got $code: $(cat "$tmp/err")"
+  grep -q "interrupted: saved [1-5] of 6 games in $tmp/t; run the same command again" "$tmp/err" ||
+    fail "it must say what it saved: $(cat "$tmp/err")"
+  saved=$(wc -l <"$tmp/t/games.jsonl")
+  grep -q "\"games_here\": $saved" "$tmp/t/tournament.json" || fail "manifest and games disagree"
+  "$vsss" merge "$tmp/t" --out "$tmp/m" 2>"$tmp/merr"
+  [ $? -eq 2 ] || fail "merging an interrupted shard must exit 2"
+  grep -q "an interrupted run, $saved of 6 games; rerun" "$tmp/merr" || fail "$(cat "$tmp/merr")"
+  tourn --games 6 --seed 3 --jobs 1 --out "$tmp/t" 2>"$tmp/err2" || fail "the rerun failed"
+  grep -q "resuming $tmp/t: $saved of 6 games already played" "$tmp/err2" || fail "no resume note"
+  cmp -s "$tmp/t/games.jsonl" "$tmp/full/games.jsonl" || fail "resumed games differ"
+  cmp -s "$tmp/t/report.md" "$tmp/full/report.md" || fail "resumed report differs"
+  ;;
+merge-refuses-another-run)
+  tourn --games 2 --seed 4 --shard 0/2 --out "$tmp/s0" 2>/dev/null || fail "shard 0"
+  tourn --games 2 --seed 4 --shard 1/2 --out "$tmp/s1" 2>/dev/null || fail "shard 1"
+  tourn --games 2 --seed 5 --out "$tmp/other" 2>/dev/null || fail "another tournament"
+  cp "$tmp/other/games.jsonl" "$tmp/old.jsonl"
+  "$vsss" merge "$tmp/s0" "$tmp/s1" --out "$tmp/other" 2>"$tmp/err"
+  [ $? -eq 2 ] || fail "merge into another run's directory must exit 2"
+  cmp -s "$tmp/other/games.jsonl" "$tmp/old.jsonl" || fail "merge overwrote another run"
+  "$vsss" merge "$tmp/s0" "$tmp/s1" --out "$tmp/other" --force >/dev/null || fail "--force"
+  ;;
+render-refuses-and-force-clears)
+  timeout 120 "$vsss" match --blue chaser --yellow idle --duration 2 --record "$tmp/g.rec" \
+    >/dev/null || fail "match"
+  "$vsss" render "$tmp/g.rec" --from 0 --to 0.2 --size 64x64 --out "$tmp/f" >/dev/null || fail "1"
+  [ -f "$tmp/f/frame_000012.png" ] || fail "13 frames expected"
+  "$vsss" render "$tmp/g.rec" --from 0 --to 0.05 --size 64x64 --out "$tmp/f" 2>"$tmp/err"
+  [ $? -eq 2 ] || fail "render into another run's frames must exit 2"
+  grep -q "already holds another run's files (contact_sheet.png, frame_000000.png" "$tmp/err" ||
+    fail "$(cat "$tmp/err")"
+  "$vsss" render "$tmp/g.rec" --from 0 --to 0.05 --size 64x64 --out "$tmp/f" --force \
+    >/dev/null || fail "--force"
+  [ -f "$tmp/f/frame_000012.png" ] && fail "the old run's later frames were left beside the new"
+  [ -f "$tmp/f/frame_000003.png" ] || fail "the new frames are missing"
+  ;;
+record-checked-before-the-game)
+  # A 600 s game would take many seconds; an unwritable --record must fail at once.
+  timeout 5 "$vsss" match --blue bt --yellow fsm --record /nonexistent-dir/g.rec 2>"$tmp/err"
+  [ $? -eq 2 ] || fail "expected exit 2 before the game: $(cat "$tmp/err")"
+  grep -q -- "--record /nonexistent-dir/g.rec: cannot create a file there" "$tmp/err" ||
+    fail "$(cat "$tmp/err")"
+  ;;
+reports-stay-inside)
+  mkdir -p "$tmp/a" "$tmp/b" "$tmp/reports"
+  for d in a b; do
+    sed 's|^name: .*|name: ../../escaped|' tests/scenario/failing/idle_never_scores.yaml \
+      >"$tmp/$d/same.yaml"
+  done
+  timeout 300 "$vsss" scenario "$tmp/a/same.yaml" "$tmp/b/same.yaml" --report "$tmp/reports" \
+    >"$tmp/out" 2>&1
+  [ $? -eq 1 ] || fail "expected the scenarios to fail (exit 1): $(cat "$tmp/out")"
+  [ -e "$tmp/escaped" ] || [ -e "$tmp/../escaped" ] && fail "a report escaped --report"
+  [ -f "$tmp/reports/same--escaped/index.html" ] || fail "first report missing: $(ls "$tmp/reports")"
+  [ -f "$tmp/reports/same--escaped-2/index.html" ] || fail "second report overwrote the first"
+  [ "$(ls "$tmp/reports" | wc -l)" -eq 2 ] || fail "unexpected entries: $(ls -a "$tmp/reports")"
+  ;;
+*)
+  fail "unknown case $case"
+  ;;
+esac
+exit 0
