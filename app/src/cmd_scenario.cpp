@@ -68,9 +68,11 @@ int runScenarioCommand(int argc, char** argv) {
                              reportFolderName(file, s.name, report_folders);
             OutputDir staged(dir, "--report", {}, false);
             writeFailureReport(s, r, staged.staging().string());
+            std::vector<std::filesystem::path> old;
             for (const auto& e : std::filesystem::directory_iterator(dir)) {
-              if (e.path() != staged.staging()) std::filesystem::remove_all(e.path());
+              if (e.path() != staged.staging()) old.push_back(e.path());
             }
+            for (const auto& p : old) std::filesystem::remove_all(p);
             staged.commit();
             std::printf("  report: %s\n", (dir / "index.html").string().c_str());
           }

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/../.." || exit 1
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-tourn() { timeout 300 "$vsss" tournament --blue bt --yellow fsm --duration 20 "$@"; }
+tourn() { timeout 300 "$vsss" tournament --blue bt --yellow fsm --duration "${dur:-20}" "$@"; }
 
 case $case in
 tournament-refuses-another-run)
@@ -25,8 +25,12 @@ tournament-refuses-another-run)
 tournament-interrupt-resumes)
   # One job; SIGINT once the first game is done: the game in hand finishes, the rest are not
   # played, and a rerun plays exactly what is missing, giving the uninterrupted run's files.
+  # Games of 300 s of play (a fraction of a second each) leave time to interrupt.
+  dur=300
   tourn --games 6 --seed 3 --jobs 1 --out "$tmp/full" 2>/dev/null || fail "uninterrupted run"
-  tourn --games 6 --seed 3 --jobs 1 --out "$tmp/t" 2>"$tmp/err" &
+  # Started directly (not through tourn's subshell) so that the signal reaches vsss itself.
+  "$vsss" tournament --blue bt --yellow fsm --duration $dur --games 6 --seed 3 --jobs 1 \
+    --out "$tmp/t" >/dev/null 2>"$tmp/err" &
   pid=$!
   for _ in $(seq 600); do
     grep -q "1/6 games" "$tmp/err" 2>/dev/null && break

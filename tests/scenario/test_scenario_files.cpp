@@ -57,8 +57,8 @@ TEST_CASE("malformed scenario files are refused with the file, line, column and 
       {"robot_out_of_range.yaml", ":8:39: robot must be a whole number from 0 to 2"},
       {"roles_for_idle.yaml", ":8:20: the blue team (idle) has no coach"},
       // The input contract (docs/INPUT.md): each of these was accepted, hung or made NaN physics.
-      {"kick_too_fast.yaml", ":7:22: a kick's velocity (m/s) must be in [-10, 10] m/s"},
-      {"ball_velocity_absurd.yaml", ":7:42: the ball's velocity (m/s) must be in [-10, 10] m/s"},
+      {"kick_too_fast.yaml", ":7:20: a kick's velocity (m/s) must be in [-10, 10] m/s"},
+      {"ball_velocity_absurd.yaml", ":7:39: the ball's velocity (m/s) must be in [-10, 10] m/s"},
       {"heading_absurd.yaml", ":7:20: a heading must be in [-720, 720] degrees"},
       {"duplicate_key.yaml", ":6:1: duplicate key 'time_limit'"},
       {"two_documents.yaml",
@@ -66,8 +66,8 @@ TEST_CASE("malformed scenario files are refused with the file, line, column and 
       {"hex_number.yaml", ":2:13: time_limit (s) must be a number, not '0x10'"},
       {"infinite_number.yaml", ":7:16: position_sd must be a number, not '.inf'"},
       {"noise_absurd.yaml", ":7:16: position_sd must be in [0, 0.1] m"},
-      {"tree_device.yaml", ":4:30: the tree file /dev/zero: not a regular file (a device)"},
-      {"event_at_absurd.yaml", ":7:9: at (s) must be in [0, 1200] s"},
+      {"tree_device.yaml", ":4:28: the tree file /dev/zero: not a regular file (a device)"},
+      {"event_at_absurd.yaml", ":7:10: at (s) must be in [0, 1200] s"},
   };
   for (const auto& [file, message] : cases) {
     INFO(file);

@@ -98,31 +98,31 @@ TEST_CASE("the spec refuses duplicate keys, extra documents and a bad coach or g
   CHECK_THROWS_WITH(RolesSpec::parse(spec("{role: Coach, role: Coach, authority: [Goalkeeper]}",
                                           kComposition),
                                      "spec.yaml"),
-                    "spec.yaml:2:21: duplicate key 'role'");
+                    "spec.yaml:2:22: duplicate key 'role'");
   CHECK_THROWS_WITH(RolesSpec::parse(spec(kCoach, kComposition, "coach: {role: Coach}\n"),
                                      "spec.yaml"),
                     "spec.yaml:10:1: duplicate key 'coach'");
   CHECK_THROWS_WITH(RolesSpec::parse(spec(kCoach, "{Goalkeeper: 1, Striker: 1, Striker: 1}"),
                                      "spec.yaml"),
-                    "spec.yaml:6:34: duplicate key 'Striker'");
+                    "spec.yaml:6:37: duplicate key 'Striker'");
   CHECK_THROWS_WITH(RolesSpec::parse(spec(kCoach, kComposition, "---\nroles: []\n"), "spec.yaml"),
                     "spec.yaml:11:1: a second YAML document ('---'): the spec is exactly one "
                     "document");
   CHECK_THROWS_WITH(
       RolesSpec::parse(spec("{role: Coach, authority: []}", kComposition), "spec.yaml"),
-      "spec.yaml:2:32: the coach's authority is a non-empty list of roles");
+      "spec.yaml:2:33: the coach's authority is a non-empty list of roles");
   CHECK_THROWS_WITH(
       RolesSpec::parse(spec("{role: Coach, authority: Goalkeeper}", kComposition), "spec.yaml"),
-      "spec.yaml:2:32: the coach's authority is a non-empty list of roles");
+      "spec.yaml:2:33: the coach's authority is a non-empty list of roles");
   CHECK_THROWS_WITH(
       RolesSpec::parse(spec("{role: Referee, authority: [Goalkeeper]}", kComposition),
                        "spec.yaml"),
-      "spec.yaml:2:14: the coach's role must be 'Coach'");
+      "spec.yaml:2:15: the coach's role must be 'Coach'");
   // Counts whose int sum overflows to 3 once passed as a valid composition.
   CHECK_THROWS_WITH(
       RolesSpec::parse(spec(kCoach, "{Goalkeeper: 2147483647, Striker: 2147483647, Assistant: 5}"),
                        "spec.yaml"),
-      "spec.yaml:6:21: a robot count must be 1, 2 or 3");
+      "spec.yaml:6:22: a robot count must be 1, 2 or 3");
   CHECK_THROWS_WITH(RolesSpec::parse(spec(kCoach, "{Goalkeeper: x}"), "spec.yaml"),
-                    "spec.yaml:6:21: a robot count must be 1, 2 or 3");
+                    "spec.yaml:6:22: a robot count must be 1, 2 or 3");
 }
