@@ -182,8 +182,8 @@ TournamentDir readTournament(const std::string& dir, bool allow_partial) {
     t.games.push_back(std::move(g));
   }
   if (t.games.size() != games_here) {
-    throw std::invalid_argument(games_path + ": " + std::to_string(t.games.size()) +
-                                " games, but the manifest says " + std::to_string(games_here));
+    throw std::invalid_argument(games_path + ": " + std::to_string(t.games.size()) + " of " +
+                                std::to_string(games_here) + " games the manifest says are here");
   }
   if (t.games.size() != expected.size() && !allow_partial) {
     throw std::invalid_argument(

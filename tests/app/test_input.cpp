@@ -67,7 +67,7 @@ TEST_CASE("input files must be regular files below the cap, and are read with a 
 TEST_CASE("a YAML file is one document without duplicate keys") {
   CHECK(loadYamlDocument("a: 1\nb: {c: 2}\n", "f.yaml")["b"]["c"].as<int>() == 2);
   CHECK_THROWS_WITH(loadYamlDocument("a: 1\nb: {c: 2, c: 3}\n", "f.yaml"),
-                    "f.yaml:2:12: duplicate key 'c'");
+                    "f.yaml:2:11: duplicate key 'c'");
   CHECK_THROWS_WITH(loadYamlDocument("a: 1\na: 2\n", "f.yaml"), "f.yaml:2:1: duplicate key 'a'");
   CHECK_THROWS_WITH(loadYamlDocument("a: 1\n---\na: 2\n", "f.yaml"),
                     "f.yaml:3:1: a second YAML document ('---'): a file holds exactly one document");
