@@ -1,7 +1,7 @@
 // bench_render: frames per second of the off-screen renderer at 800x700 with every overlay on,
-// for drawing alone (scene building, tessellation, OSMesa/llvmpipe) and for drawing plus PNG
-// encoding (stb_image_write) at several zlib levels, with and without PNG row filters. The
-// project's default (PngOptions{}) is zlib level 5 without filters.
+// for each step of drawing (scene building, tessellation, OSMesa/llvmpipe) and for drawing plus
+// PNG encoding (our encoder over zlib) at several zlib levels and row filters. The project's
+// default (PngOptions{}) is zlib level 1 with the Up filter.
 // Usage: bench_render [frames per measurement, default 200] [output PNG, default /tmp/...]
 #include <algorithm>
 #include <chrono>
@@ -15,6 +15,7 @@
 #include "vsss/render/backend.h"
 #include "vsss/render/frame.h"
 #include "vsss/render/image.h"
+#include "vsss/render/tessellate.h"
 
 namespace {
 
@@ -80,32 +81,59 @@ int main(int argc, char** argv) {
 
   std::vector<FrameInput> inputs;  // made beforehand: their cost is not the renderer's
   for (int k = 0; k < frames; ++k) inputs.push_back(busyFrame(k));
-  const std::size_t items = buildFrameScene(inputs[0], field, options).items.size();
+  const Scene sample = buildFrameScene(inputs[0], field, options);
+  const std::size_t triangles = tessellate(sample).triangles.size() / 3;
 
   const double build =
       bestFps(frames, [&](int k) { (void)buildFrameScene(inputs[k], field, options); });
   std::printf("%-44s %8.0f frames/s  (%.1f us/frame, %zu items)\n", "scene building", build,
-              1e6 / build, items);
+              1e6 / build, sample.items.size());
+  DrawList list;
+  const double tess = bestFps(frames, [&](int) { tessellate(sample, list); });
+  std::printf("%-44s %8.0f frames/s  (%.1f us/frame, %zu triangles)\n", "tessellation", tess,
+              1e6 / tess, triangles);
+  // What the tools do: one image reused for every frame of a window.
+  Image image;
   const double draw = bestFps(
-      frames, [&](int k) { (void)backend->draw(buildFrameScene(inputs[k], field, options)); });
+      frames, [&](int k) { backend->draw(buildFrameScene(inputs[k], field, options), image); });
   std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "drawing (scene + tessellation + GL)",
               draw, 1e3 / draw);
-  // stb clamps zlib levels below 5 to 5, its fastest; 8 is stb's own default.
+  const double fresh = bestFps(
+      frames, [&](int k) { (void)backend->draw(buildFrameScene(inputs[k], field, options)); });
+  std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "drawing into a new image each frame",
+              fresh, 1e3 / fresh);
+  auto filterName = [](PngFilter f) {
+    switch (f) {
+      case PngFilter::None:
+        return "no filter";
+      case PngFilter::Sub:
+        return "Sub filter";
+      case PngFilter::Up:
+        return "Up filter";
+      case PngFilter::Adaptive:
+        return "adaptive filter";
+    }
+    return "?";
+  };
   for (const PngOptions& png_options :
-       {PngOptions{}, PngOptions{6, false}, PngOptions{8, false}, PngOptions{5, true}}) {
+       {PngOptions{}, PngOptions{1, PngFilter::None}, PngOptions{1, PngFilter::Sub},
+        PngOptions{3, PngFilter::Up}, PngOptions{6, PngFilter::Up},
+        PngOptions{1, PngFilter::Adaptive}}) {
     const double both = bestFps(frames, [&](int k) {
-      writePng(backend->draw(buildFrameScene(inputs[k], field, options)), png, png_options);
+      backend->draw(buildFrameScene(inputs[k], field, options), image);
+      writePng(image, png, png_options);
     });
     char label[64];
-    std::snprintf(
-        label, sizeof label, "drawing + PNG, zlib %d, %s%s", png_options.compression,
-        png_options.adaptive_filter ? "adaptive filter" : "no filter",
-        png_options.compression == PngOptions{}.compression && !png_options.adaptive_filter
-            ? " (default)"
-            : "");
+    const bool is_default = png_options.compression == PngOptions{}.compression &&
+                            png_options.filter == PngOptions{}.filter;
+    std::snprintf(label, sizeof label, "drawing + PNG, zlib %d, %s%s", png_options.compression,
+                  filterName(png_options.filter), is_default ? " (default)" : "");
     std::printf("%-44s %8.1f frames/s  (%.2f ms/frame, %.0f KiB/frame)\n", label, both, 1e3 / both,
                 static_cast<double>(std::filesystem::file_size(png)) / 1024);
   }
+  const double encode = bestFps(frames, [&](int) { (void)encodePng(image); });
+  std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "PNG encoding alone (default)", encode,
+              1e3 / encode);
   std::filesystem::remove(png);
   return 0;
 }

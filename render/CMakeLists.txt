@@ -1,7 +1,8 @@
 # vsss_render: scenes from snapshots (no GL), drawn off-screen by a backend (OSMesa today), PNG
-# files through libstb. Reads sim's state types only.
+# files through our encoder over zlib (read back through libstb). Reads sim's state types only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(ZLIB REQUIRED)  # deflate for our PNG encoder (zlib1g-dev)
 
 vsss_library(vsss_render
   SOURCES
@@ -17,4 +18,4 @@ vsss_library(vsss_render
     src/text.cpp
   PUBLIC_LIBS vsss_sim
   # libstb ships the stb implementations (no *_IMPLEMENTATION macro here); headers in <stb/...>.
-  PRIVATE_LIBS PkgConfig::OSMESA stb)
+  PRIVATE_LIBS PkgConfig::OSMESA stb ZLIB::ZLIB)

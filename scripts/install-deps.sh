@@ -7,7 +7,8 @@ packages=(
   cmake g++ make pkg-config
   libbox2d-dev libeigen3-dev catch2 libcxxopts-dev
   libtinyxml2-dev libyaml-cpp-dev nlohmann-json3-dev libboost-math-dev
-  libosmesa6-dev libstb-dev
+  libosmesa6-dev libstb-dev zlib1g-dev
+  chromium  # the report page test screenshots it headless (skips when absent)
 )
 
 missing=()

@@ -48,9 +48,22 @@ void drawWithCurrentContext(const DrawList& list) {
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &v->x);
     glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v->colour);
-    for (std::size_t first = 0; first < list.triangles.size(); first += kMaxVerticesPerCall) {
-      const std::size_t count = std::min(kMaxVerticesPerCall, list.triangles.size() - first);
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(count));
+    // Runs of opaque triangles are drawn without blending: the same pixels (an opaque colour
+    // over anything is itself), but llvmpipe then writes whole tiles without reading them back,
+    // which makes the big fills (walls, field) several times cheaper (bench_render).
+    const std::size_t n = list.triangles.size();
+    auto opaque = [&](std::size_t first) { return list.triangles[first].colour.a == 255; };
+    for (std::size_t first = 0; first < n;) {
+      const bool solid = opaque(first);
+      std::size_t end = first + 3;
+      while (end < n && opaque(end) == solid && end - first < kMaxVerticesPerCall) end += 3;
+      if (solid) {
+        glDisable(GL_BLEND);
+      } else {
+        glEnable(GL_BLEND);
+      }
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(end - first));
+      first = end;
     }
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);

@@ -1,21 +1,19 @@
 #include "vsss/render/image.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
-#include <mutex>
+#include <cstdlib>
+#include <iterator>
 
-// libstb carries the implementations; these are declarations only.
+#include <zlib.h>
+
+// libstb carries the implementation; this is a declaration only.
 #include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
 
 namespace vsss::render {
 
 namespace {
-
-std::mutex& stbWriteMutex() {
-  static std::mutex m;  // stb's PNG settings are process-wide globals
-  return m;
-}
 
 std::size_t offset(const Image& image, int x, int y) {
   return (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
@@ -48,34 +46,274 @@ void Image::set(int x, int y, Rgba c) {
   rgba[i + 3] = c.a;
 }
 
-void writePng(const Image& image, const std::string& path, const PngOptions& options) {
+namespace {
+
+void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+// A PNG chunk: length, type, data, CRC of type and data.
+void appendChunk(std::vector<std::uint8_t>& out, const char* type, const std::uint8_t* data,
+                 std::size_t size) {
+  put32(out, static_cast<std::uint32_t>(size));
+  const std::size_t type_at = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data, data + size);
+  const auto crc = crc32(0L, out.data() + type_at, static_cast<uInt>(size + 4));
+  put32(out, static_cast<std::uint32_t>(crc));
+}
+
+bool opaque(const Image& image) {
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
+    if (image.rgba[i] != 255) return false;
+  }
+  return true;
+}
+
+int paeth(int a, int b, int c) {
+  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+// The image's rows as PNG stores them before deflate: a filter byte, then the filtered bytes
+// of `channels` (3: RGB, alpha dropped; 4: RGBA) per pixel.
+// Written into `out`, whose memory is reused from frame to frame.
+void filterRows(const Image& image, int channels, PngFilter filter,
+                std::vector<std::uint8_t>& out) {
+  const auto w = static_cast<std::size_t>(image.width);
+  const std::size_t stride = w * static_cast<std::size_t>(channels);
+  out.resize((stride + 1) * static_cast<std::size_t>(image.height));
+  std::vector<std::uint8_t> row(stride), prev(stride, 0), trial(stride);
+  const auto bpp = static_cast<std::size_t>(channels);
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* src = image.rgba.data() + static_cast<std::size_t>(y) * w * 4;
+    if (channels == 4) {
+      std::copy(src, src + stride, row.begin());
+    } else {
+      for (std::size_t x = 0; x < w; ++x) {
+        row[3 * x] = src[4 * x];
+        row[3 * x + 1] = src[4 * x + 1];
+        row[3 * x + 2] = src[4 * x + 2];
+      }
+    }
+    std::uint8_t* dst = out.data() + static_cast<std::size_t>(y) * (stride + 1);
+    // One plain loop per filter, so the compiler vectorises the common ones.
+    auto apply = [&](int type, std::uint8_t* to) {
+      const std::uint8_t* r = row.data();
+      const std::uint8_t* up = prev.data();
+      switch (type) {
+        case 0:
+          std::copy(r, r + stride, to);
+          break;
+        case 1:
+          std::copy(r, r + bpp, to);
+          for (std::size_t i = bpp; i < stride; ++i)
+            to[i] = static_cast<std::uint8_t>(r[i] - r[i - bpp]);
+          break;
+        case 2:
+          for (std::size_t i = 0; i < stride; ++i) to[i] = static_cast<std::uint8_t>(r[i] - up[i]);
+          break;
+        default:
+          for (std::size_t i = 0; i < stride; ++i) {
+            const int a = i >= bpp ? r[i - bpp] : 0, c = i >= bpp ? up[i - bpp] : 0;
+            to[i] = static_cast<std::uint8_t>(r[i] - paeth(a, up[i], c));
+          }
+      }
+    };
+    int type = filter == PngFilter::None ? 0 : filter == PngFilter::Sub ? 1 : 2;
+    if (filter == PngFilter::Adaptive) {
+      // The usual heuristic: the filter whose bytes, read as signed, sum smallest.
+      std::uint64_t best = UINT64_MAX;
+      for (int t : {0, 1, 2, 4}) {
+        apply(t, trial.data());
+        std::uint64_t sum = 0;
+        for (std::uint8_t v : trial) sum += static_cast<std::uint64_t>(v < 128 ? v : 256 - v);
+        if (sum < best) {
+          best = sum;
+          type = t;
+        }
+      }
+    }
+    dst[0] = static_cast<std::uint8_t>(type);
+    apply(type, dst + 1);
+    std::swap(row, prev);
+  }
+}
+
+// One zlib stream per thread, reset between images: starting a stream allocates (and the
+// kernel zeroes) a quarter MiB of window and hash tables, which costs more than a frame's deflate.
+class Deflater {
+ public:
+  ~Deflater() {
+    if (started_) deflateEnd(&z_);
+  }
+  // Compresses `raw` into `out` (resized to the compressed size).
+  void run(const std::vector<std::uint8_t>& raw, int level, std::vector<std::uint8_t>& out) {
+    level = std::clamp(level, 0, 9);
+    if (started_ && level == level_) {
+      deflateReset(&z_);
+    } else {
+      if (started_) deflateEnd(&z_);
+      z_ = {};
+      started_ = deflateInit(&z_, level) == Z_OK;
+      if (!started_) throw std::runtime_error("zlib could not start");
+      level_ = level;
+    }
+    out.resize(deflateBound(&z_, static_cast<uLong>(raw.size())));
+    z_.next_in = const_cast<Bytef*>(raw.data());
+    z_.avail_in = static_cast<uInt>(raw.size());
+    z_.next_out = out.data();
+    z_.avail_out = static_cast<uInt>(out.size());
+    const int rc = deflate(&z_, Z_FINISH);
+    out.resize(z_.total_out);
+    if (rc != Z_STREAM_END) throw std::runtime_error("zlib could not compress an image");
+  }
+
+ private:
+  z_stream z_{};
+  bool started_ = false;
+  int level_ = 0;
+};
+
+// The image's filtered rows, deflated: a PNG's IDAT (or fdAT) data. Buffers are per thread.
+const std::vector<std::uint8_t>& compressedRows(const Image& image, int channels,
+                                                const PngOptions& options) {
+  thread_local std::vector<std::uint8_t> raw, compressed;
+  thread_local Deflater deflater;
+  filterRows(image, channels, options.filter, raw);
+  deflater.run(raw, options.compression, compressed);
+  return compressed;
+}
+
+void checkImage(const Image& image, const std::string& what) {
   if (image.width < 1 || image.height < 1 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    throw std::runtime_error("cannot write PNG '" + path + "': the image is empty or malformed");
+    throw std::runtime_error("cannot write PNG '" + what + "': the image is empty or malformed");
   }
-  // Frames are opaque: without the alpha channel there is a quarter less to filter and deflate.
-  bool opaque = true;
-  for (std::size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
-  std::vector<std::uint8_t> rgb;
-  if (opaque) {
-    rgb.resize(image.rgba.size() / 4 * 3);
-    for (std::size_t i = 0, j = 0; i < image.rgba.size(); i += 4, j += 3) {
-      rgb[j] = image.rgba[i];
-      rgb[j + 1] = image.rgba[i + 1];
-      rgb[j + 2] = image.rgba[i + 2];
+}
+
+constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+
+std::vector<std::uint8_t> header(int width, int height, int channels) {
+  std::vector<std::uint8_t> ihdr;
+  put32(ihdr, static_cast<std::uint32_t>(width));
+  put32(ihdr, static_cast<std::uint32_t>(height));
+  // 8 bits per sample; colour type 2 (RGB) or 6 (RGBA); deflate, adaptive-capable, no interlace.
+  ihdr.insert(ihdr.end(), {8, static_cast<std::uint8_t>(channels == 4 ? 6 : 2), 0, 0, 0});
+  return ihdr;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodePng(const Image& image, const PngOptions& options) {
+  checkImage(image, "(in memory)");
+  const int channels = opaque(image) ? 3 : 4;  // frames are opaque: a quarter less to deflate
+  const auto& idat = compressedRows(image, channels, options);
+  std::vector<std::uint8_t> out(std::begin(kSignature), std::end(kSignature));
+  const auto ihdr = header(image.width, image.height, channels);
+  appendChunk(out, "IHDR", ihdr.data(), ihdr.size());
+  appendChunk(out, "IDAT", idat.data(), idat.size());
+  appendChunk(out, "IEND", nullptr, 0);
+  return out;
+}
+
+void writePng(const Image& image, const std::string& path, const PngOptions& options) {
+  checkImage(image, path);
+  const std::vector<std::uint8_t> bytes = encodePng(image, options);
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error("cannot write PNG '" + path + "'");
+  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write PNG '" + path + "'");
+}
+
+ApngWriter::ApngWriter(const std::string& path, double frame_seconds, const PngOptions& options)
+    : path_(path), options_(options) {
+  if (!(frame_seconds > 0.0 && frame_seconds <= 60.0)) {
+    throw std::invalid_argument("an animated PNG's frame time must be in (0, 60] s");
+  }
+  // Delays are a fraction num/den of a second: milliseconds are fine enough for any frame rate.
+  delay_num_ = static_cast<std::uint16_t>(std::max(1L, std::lround(frame_seconds * 1000)));
+  delay_den_ = 1000;
+  if (frame_seconds > 30.0) {
+    delay_num_ = static_cast<std::uint16_t>(std::lround(frame_seconds * 100));
+    delay_den_ = 100;
+  }
+  file_ = std::fopen(path.c_str(), "wb");
+  if (file_ == nullptr) throw std::runtime_error("cannot write animated PNG '" + path + "'");
+}
+
+ApngWriter::~ApngWriter() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void ApngWriter::chunk(const char* type, const std::vector<std::uint8_t>& data) {
+  std::vector<std::uint8_t> bytes;
+  appendChunk(bytes, type, data.data(), data.size());
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    throw std::runtime_error("cannot write animated PNG '" + path_ + "'");
+  }
+}
+
+void ApngWriter::add(const Image& frame) {
+  if (file_ == nullptr) throw std::runtime_error("animated PNG '" + path_ + "' is finished");
+  if (frame.width < 1 || frame.height < 1 ||
+      frame.rgba.size() != static_cast<std::size_t>(frame.width) * frame.height * 4 ||
+      (frames_ > 0 && (frame.width != width_ || frame.height != height_))) {
+    throw std::invalid_argument("animated PNG '" + path_ +
+                                "': every frame must be a non-empty image of the first's size");
+  }
+  if (frames_ == 0) {
+    width_ = frame.width;
+    height_ = frame.height;
+    std::vector<std::uint8_t> start(std::begin(kSignature), std::end(kSignature));
+    if (std::fwrite(start.data(), 1, start.size(), file_) != start.size()) {
+      throw std::runtime_error("cannot write animated PNG '" + path_ + "'");
     }
+    chunk("IHDR", header(width_, height_, 3));
+    actl_offset_ = std::ftell(file_);
+    std::vector<std::uint8_t> actl;
+    put32(actl, 0);  // frames: patched by finish()
+    put32(actl, 0);  // plays: 0 loops forever
+    chunk("acTL", actl);
   }
-  const int channels = opaque ? 3 : 4;
-  const void* pixels = opaque ? static_cast<const void*>(rgb.data()) : image.rgba.data();
-  int ok = 0;
-  {
-    const std::lock_guard lock(stbWriteMutex());
-    stbi_write_png_compression_level = std::clamp(options.compression, 0, 9);
-    stbi_write_force_png_filter = options.adaptive_filter ? -1 : 0;
-    ok = stbi_write_png(path.c_str(), image.width, image.height, channels, pixels,
-                        image.width * channels);
+  std::vector<std::uint8_t> fctl;
+  put32(fctl, sequence_++);
+  put32(fctl, static_cast<std::uint32_t>(width_));
+  put32(fctl, static_cast<std::uint32_t>(height_));
+  put32(fctl, 0);  // x offset
+  put32(fctl, 0);  // y offset
+  fctl.insert(fctl.end(), {static_cast<std::uint8_t>(delay_num_ >> 8),
+                           static_cast<std::uint8_t>(delay_num_ & 0xff),
+                           static_cast<std::uint8_t>(delay_den_ >> 8),
+                           static_cast<std::uint8_t>(delay_den_ & 0xff), 0, 0});  // replace
+  chunk("fcTL", fctl);
+  const auto& data = compressedRows(frame, 3, options_);
+  if (frames_ == 0) {
+    chunk("IDAT", data);  // the first frame doubles as the still image
+  } else {
+    std::vector<std::uint8_t> fdat;
+    fdat.reserve(data.size() + 4);
+    put32(fdat, sequence_++);
+    fdat.insert(fdat.end(), data.begin(), data.end());
+    chunk("fdAT", fdat);
   }
-  if (ok == 0) throw std::runtime_error("cannot write PNG '" + path + "'");
+  ++frames_;
+}
+
+void ApngWriter::finish() {
+  if (file_ == nullptr) return;
+  if (frames_ == 0) throw std::runtime_error("animated PNG '" + path_ + "' has no frames");
+  chunk("IEND", {});
+  std::vector<std::uint8_t> actl;
+  put32(actl, static_cast<std::uint32_t>(frames_));
+  put32(actl, 0);
+  std::vector<std::uint8_t> bytes;
+  appendChunk(bytes, "acTL", actl.data(), actl.size());
+  const bool ok = std::fseek(file_, actl_offset_, SEEK_SET) == 0 &&
+                  std::fwrite(bytes.data(), 1, bytes.size(), file_) == bytes.size();
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!ok || !closed) throw std::runtime_error("cannot write animated PNG '" + path_ + "'");
 }
 
 Image readPng(const std::string& path) {

@@ -30,15 +30,19 @@ class OsmesaBackend final : public Backend {
   OsmesaBackend(const OsmesaBackend&) = delete;
   OsmesaBackend& operator=(const OsmesaBackend&) = delete;
 
-  Image draw(const Scene& scene) override {
+  using Backend::draw;
+  void draw(const Scene& scene, Image& image) override {
     if (scene.width < 1 || scene.height < 1 || scene.width > kMaxImageSide ||
         scene.height > kMaxImageSide) {
       throw std::invalid_argument("image size " + std::to_string(scene.width) + "x" +
                                   std::to_string(scene.height) + " is outside 1.." +
                                   std::to_string(kMaxImageSide) + " px per side");
     }
-    const DrawList list = tessellate(scene);
-    Image image(scene.width, scene.height);
+    tessellate(scene, list_);
+    if (image.width != scene.width || image.height != scene.height ||
+        image.rgba.size() != static_cast<std::size_t>(scene.width) * scene.height * 4) {
+      image = Image(scene.width, scene.height);
+    }
     if (!OSMesaMakeCurrent(context_, image.rgba.data(), GL_UNSIGNED_BYTE, scene.width,
                            scene.height)) {
       throw BackendError("OSMesa could not bind a " + std::to_string(scene.width) + "x" +
@@ -50,13 +54,12 @@ class OsmesaBackend final : public Backend {
       renderer_ = r != nullptr ? r : "unknown renderer";
     }
     try {
-      detail::drawWithCurrentContext(list);
+      detail::drawWithCurrentContext(list_);
     } catch (...) {
       release();
       throw;
     }
     release();
-    return image;
   }
 
   std::string name() const override {
@@ -68,6 +71,7 @@ class OsmesaBackend final : public Backend {
   static void release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 
   OSMesaContext context_ = nullptr;
+  DrawList list_;  // reused: its vertex array keeps its capacity from frame to frame
   std::string renderer_;
 };
 

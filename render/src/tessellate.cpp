@@ -14,7 +14,46 @@ namespace {
 constexpr double kMaxCoordinate = 1e6;           // px; anything farther is garbage, not a picture
 constexpr std::size_t kMaxEarClipPoints = 1024;  // ear clipping is O(n^2) or worse; beyond, fan
 constexpr std::size_t kMaxTextChars = 4096;
-constexpr double kMaxDashes = 1e5;  // per stroke; more is drawn solid
+constexpr double kMaxDashes = 1e5;        // per stroke; more is drawn solid
+constexpr double kCircleTolerance = 0.1;  // px, most a circle's polygon may stray from its rim
+// px: a polyline point this close to the line through its kept neighbours is dropped
+constexpr double kPolylineTolerance = 0.25;
+
+// Douglas-Peucker: the points of `p` needed to stay within kPolylineTolerance of it. Trails are
+// hundreds of short segments that mostly lie on gentle curves.
+std::vector<Vec2> simplify(const std::vector<Vec2>& p) {
+  if (p.size() < 3) return p;
+  std::vector<char> keep(p.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> todo{{0, p.size() - 1}};
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    const Vec2 d = p[b] - p[a];
+    const double len = std::sqrt(d.x * d.x + d.y * d.y);
+    double worst = -1.0;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const Vec2 q = p[i] - p[a];
+      const double off =
+          len > 1e-9 ? std::abs(cross(d, q)) / len : std::sqrt(q.x * q.x + q.y * q.y);
+      if (off > worst) {
+        worst = off;
+        at = i;
+      }
+    }
+    if (worst > kPolylineTolerance) {
+      keep[at] = 1;
+      todo.push_back({a, at});
+      todo.push_back({at, b});
+    }
+  }
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (keep[i]) out.push_back(p[i]);
+  }
+  return out;
+}
 
 bool finite(Vec2 p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) < kMaxCoordinate &&
@@ -85,7 +124,7 @@ class Tessellator {
     const bool dashed = std::isfinite(s.dash) && std::isfinite(s.gap) && s.dash >= 0.5 &&
                         s.gap >= 0.0 && length / (s.dash + s.gap) < kMaxDashes;
     if (!dashed) {
-      polyline(p, width, s.colour);
+      polyline(s.closed ? p : simplify(p), width, s.colour);
       return;
     }
     // Walk the line, switching between ink and gap every `dash` and `gap` px.
@@ -135,8 +174,11 @@ class Tessellator {
     const double scale = space_ == Space::World ? std::max(view_.scale_x, view_.scale_y) : 1.0;
     const double r = c.radius * scale;  // px
     if (!finite(centre) || !std::isfinite(r) || !(r > 0.0) || r > kMaxCoordinate) return;
-    // About 2 px per segment: smooth at any size, cheap when small.
-    const int n = std::clamp(static_cast<int>(std::ceil(std::numbers::pi * r)), 16, 256);
+    // As few segments as keep the polygon within kCircleTolerance of the true rim: a 94 px
+    // centre circle needs 68, not the 256 that 2 px per segment gave (each triangle costs the
+    // rasteriser about a microsecond, whatever its size).
+    const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - kCircleTolerance / std::max(r, 1.0)));
+    const int n = std::clamp(static_cast<int>(std::ceil(2.0 * std::numbers::pi / step)), 12, 256);
     std::vector<Vec2> rim(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       const double a = 2.0 * std::numbers::pi * i / n;
@@ -247,10 +289,18 @@ std::vector<std::array<Vec2, 3>> triangulate(const std::vector<Vec2>& polygon) {
   return out;
 }
 
-DrawList tessellate(const Scene& scene) {
-  DrawList list{scene.width, scene.height, scene.background, {}};
+void tessellate(const Scene& scene, DrawList& list) {
+  list.width = scene.width;
+  list.height = scene.height;
+  list.background = scene.background;
+  list.triangles.clear();
   Tessellator t(scene.view, list.triangles);
   for (const auto& item : scene.items) t.item(item);
+}
+
+DrawList tessellate(const Scene& scene) {
+  DrawList list;
+  tessellate(scene, list);
   return list;
 }
 

@@ -23,7 +23,14 @@ class Backend {
   virtual ~Backend() = default;
   // Draws `scene` into a new scene.width x scene.height image. Throws std::invalid_argument for
   // a size outside [1, kMaxImageSide]. The same scene gives the same pixels on the same machine.
-  virtual Image draw(const Scene& scene) = 0;
+  Image draw(const Scene& scene) {
+    Image image;
+    draw(scene, image);
+    return image;
+  }
+  // The same into `image`, whose memory is reused when it already has the scene's size: what a
+  // loop over many frames calls, since a fresh 2 MiB buffer per frame costs page faults.
+  virtual void draw(const Scene& scene, Image& image) = 0;
   // What draws, e.g. "osmesa: llvmpipe (LLVM 15.0.6, 256 bits)".
   virtual std::string name() const = 0;
 };

@@ -25,6 +25,8 @@ struct DrawList {
 
 // Tessellates every item; items with non-finite or absurdly large coordinates are skipped.
 DrawList tessellate(const Scene& scene);
+// The same into `list`, keeping its memory (backends call this once per frame).
+void tessellate(const Scene& scene, DrawList& list);
 
 // Splits a simple polygon (either winding, repeated and collinear points allowed) into
 // triangles by ear clipping. A self-intersecting polygon still yields triangles (a fan for the
