@@ -1,5 +1,5 @@
-// vsss render: frames of a recording as numbered PNG files plus a contact sheet, drawn off-screen
-// (no display, no GPU).
+// vsss render: frames of a recording as numbered PNG files plus a contact sheet and a legend,
+// and optionally a video, drawn off-screen (no display, no GPU).
 #include <unistd.h>
 
 #include <cstdio>
@@ -82,7 +82,11 @@ int runRender(int argc, char** argv) {
         cxxopts::value<std::string>()->default_value("all"))(
         "trail", "Seconds of past positions in the trails (0..60)",
         cxxopts::value<double>()->default_value("2"))(
-        "sheet", "Frames on the contact sheet (1..64)", cxxopts::value<int>()->default_value("16"));
+        "sheet", "Frames on the contact sheet (1..64)", cxxopts::value<int>()->default_value("16"))(
+        "video",
+        "Also write the window as a video: FILE.png is an animated PNG; .mp4, .webm, .gif... "
+        "need ffmpeg",
+        cxxopts::value<std::string>());
     options.parse_positional({"recording"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
@@ -101,6 +105,15 @@ int runRender(int argc, char** argv) {
     o.trail = args["trail"].as<double>();
     if (!(o.trail >= 0.0 && o.trail <= kMaxTrail)) throw UsageError("--trail must be in 0..60 s");
     o.progress = isatty(STDERR_FILENO) != 0;  // quiet in CI
+    if (args.count("video")) {
+      o.video = args["video"].as<std::string>();
+      if (o.video.empty()) throw UsageError("--video needs a file name");
+      if (videoNeedsFfmpeg(o.video) && !ffmpegInstalled()) {
+        throw UsageError("--video " + o.video +
+                         ": ffmpeg is not installed (apt-get install ffmpeg); a path ending in "
+                         ".png gives an animated PNG without it");
+      }
+    }
 
     const std::string path = args["recording"].as<std::string>();
     if (!std::filesystem::is_regular_file(path)) {
@@ -119,6 +132,7 @@ int runRender(int argc, char** argv) {
         "wrote %zu frames (t %.3f..%.3f s, every %d tick%s, %dx%d) to %s; contact sheet %s\n",
         w.frames.size(), w.times.front(), w.times.back(), o.every, o.every == 1 ? "" : "s",
         o.frame.width, o.frame.height, out.c_str(), w.contact_sheet.c_str());
+    if (!o.video.empty()) std::printf("video %s\n", o.video.c_str());
     return kExitOk;
   });
 }

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "vsss/render/backend.h"
@@ -13,17 +16,86 @@
 namespace vsss::app {
 namespace {
 
-// Up to `n` of `count` frame numbers, evenly spread and including the first and the last.
-std::vector<std::size_t> sheetPicks(std::size_t count, std::size_t n) {
+// Up to `n` of `count` frame numbers, evenly spaced (one stride throughout) and including
+// `keep`: the stride is the smallest that fits n frames into the window, and the picks are
+// every stride-th frame counted from `keep` both ways.
+std::vector<std::size_t> sheetPicks(std::size_t count, std::size_t n, std::size_t keep) {
   std::vector<std::size_t> picks;
-  if (count <= n) {
-    for (std::size_t i = 0; i < count; ++i) picks.push_back(i);
-    return picks;
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    picks.push_back(n == 1 ? 0 : (k * (count - 1) + (n - 1) / 2) / (n - 1));
+  const std::size_t stride = std::max<std::size_t>(1, (count + n - 1) / n);
+  for (std::size_t i = keep % stride; i < count && picks.size() < n; i += stride) {
+    picks.push_back(i);
   }
   return picks;
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Writes frames to an animated PNG or pipes them to ffmpeg.
+class VideoOut {
+ public:
+  VideoOut(const std::string& path, int width, int height, double fps) : path_(path) {
+    if (!videoNeedsFfmpeg(path)) {
+      apng_.emplace(path, 1.0 / fps);
+      return;
+    }
+    if (!ffmpegInstalled()) {
+      throw std::invalid_argument("--video " + path +
+                                  ": ffmpeg is not installed (apt-get install ffmpeg), or ask "
+                                  "for an animated PNG with a path ending in .png");
+    }
+    char args[160];
+    std::snprintf(args, sizeof args,
+                  "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s %dx%d -r %.3f -i - ",
+                  width, height, fps);
+    // H.264 and friends want even sizes and yuv420p; a GIF takes the frames as they are.
+    const bool gif = std::filesystem::path(path).extension() == ".gif";
+    const std::string command = std::string(args) +
+                                (gif ? "" : "-vf pad=ceil(iw/2)*2:ceil(ih/2)*2 -pix_fmt yuv420p ") +
+                                shellQuote(path);
+    std::signal(SIGPIPE, SIG_IGN);  // an ffmpeg that stops early is an error, not our death
+    pipe_ = popen(command.c_str(), "w");
+    if (pipe_ == nullptr) throw std::invalid_argument("--video " + path + ": cannot start ffmpeg");
+  }
+  ~VideoOut() {
+    if (pipe_ != nullptr) pclose(pipe_);
+  }
+  VideoOut(const VideoOut&) = delete;
+  VideoOut& operator=(const VideoOut&) = delete;
+
+  void add(const render::Image& frame) {
+    if (apng_) {
+      apng_->add(frame);
+    } else if (std::fwrite(frame.rgba.data(), 1, frame.rgba.size(), pipe_) != frame.rgba.size()) {
+      throw std::invalid_argument("--video " + path_ + ": ffmpeg stopped reading");
+    }
+  }
+  void finish() {
+    if (apng_) {
+      try {
+        apng_->finish();
+      } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(e.what());
+      }
+      return;
+    }
+    const int rc = pclose(pipe_);
+    pipe_ = nullptr;
+    if (rc != 0) throw std::invalid_argument("--video " + path_ + ": ffmpeg failed");
+  }
+
+ private:
+  std::string path_;
+  std::optional<render::ApngWriter> apng_;
+  std::FILE* pipe_ = nullptr;
+};
+
+std::string scoreText(const sim::WorldState& w) {
+  return std::to_string(w.score.of(w.left_team)) + "-" +
+         std::to_string(w.score.of(sim::other(w.left_team)));
 }
 
 void write(const render::Image& image, const std::string& path) {
@@ -35,6 +107,14 @@ void write(const render::Image& image, const std::string& path) {
 }
 
 }  // namespace
+
+bool videoNeedsFfmpeg(const std::string& path) {
+  return std::filesystem::path(path).extension() != ".png";
+}
+
+bool ffmpegInstalled() {
+  return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
+}
 
 std::pair<std::size_t, std::size_t> ticksBetween(const sim::Recording& rec, double t0, double t1) {
   if (rec.snapshots.empty()) throw std::invalid_argument("the recording has no snapshots");
@@ -73,29 +153,60 @@ FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::
   const auto backend = render::makeBackend();
   const sim::FieldModel field;  // recordings are of the standard field
   const auto every = static_cast<std::size_t>(o.every);
+  // Start on the grid of the marked tick so that tick is one of the frames.
+  if (o.mark && *o.mark >= first && *o.mark <= last) first += (*o.mark - first) % every;
   const std::size_t count = (last - first) / every + 1;
-  const auto picks = sheetPicks(count, static_cast<std::size_t>(o.sheet_frames));
-  render::ContactSheet sheet({0, std::min(320, o.frame.width), 8});
+  const std::size_t keep =
+      o.mark && *o.mark >= first && *o.mark <= last ? (*o.mark - first) / every : count - 1;
+  const auto picks = sheetPicks(count, static_cast<std::size_t>(o.sheet_frames), keep);
+  // Tiles are drawn at their own size without the header (its text would be a few px tall
+  // there); their captions say the time, the referee's command and the score instead.
+  const int tile_w = std::min(320, o.frame.width);
+  render::FrameOptions tile = o.frame;
+  tile.width = tile_w;
+  tile.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(tile_w) *
+                                                         o.frame.height / o.frame.width)));
+  tile.header = false;
+  tile.legend = false;
+  render::ContactSheet sheet({0, tile_w, 8});
+  const std::vector<std::int64_t> referee_ticks = render::refereeTicks(rec);
+  std::optional<VideoOut> video;
+  if (!o.video.empty()) {
+    video.emplace(o.video, o.frame.width, o.frame.height, 1.0 / (rec.info.dt * o.every));
+  }
   FrameWindow result;
   std::size_t next_pick = 0;
+  render::Image image, tile_image;
   for (std::size_t n = 0; n < count; ++n) {
     const std::size_t index = first + n * every;
-    const render::FrameInput input = render::frameInput(rec, index, o.trail);
-    const render::Image image = backend->draw(render::buildFrameScene(input, field, o.frame));
+    const render::FrameInput input = render::frameInput(rec, index, o.trail, &referee_ticks);
+    backend->draw(render::buildFrameScene(input, field, o.frame), image);
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06zu.png", n);
     write(image, (out / name).string());
+    if (video) video->add(image);
     result.frames.push_back(name);
     result.times.push_back(input.snapshot.world.time);
+    result.indices.push_back(index);
     if (next_pick < picks.size() && picks[next_pick] == n) {
-      sheet.add(image, input.snapshot.world.time);
+      backend->draw(render::buildFrameScene(input, field, tile), tile_image);
+      char note[64];
+      std::snprintf(note, sizeof note, "%s %.1f s, %s",
+                    std::string(sim::toString(input.snapshot.command.foul)).c_str(),
+                    std::max(0.0, input.command_age), scoreText(input.snapshot.world).c_str());
+      const bool marked = o.mark && index == *o.mark;
+      if (marked) result.marked = n;
+      sheet.add(tile_image, input.snapshot.world.time, note, marked);
       ++next_pick;
     }
     if (o.progress) std::cerr << "\rframe " << n + 1 << "/" << count << std::flush;
   }
   if (o.progress) std::cerr << "\n";
+  if (video) video->finish();
   result.contact_sheet = (out / "contact_sheet.png").string();
   write(sheet.compose(*backend), result.contact_sheet);
+  result.legend = (out / "legend.png").string();
+  write(backend->draw(render::buildLegendScene(std::min(800, o.frame.width))), result.legend);
   return result;
 }
 

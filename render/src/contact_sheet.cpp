@@ -10,7 +10,9 @@ namespace vsss::render {
 
 namespace {
 constexpr double kCaptionText = 14.0;  // px, cap height of the captions
+constexpr double kCaptionRow = 24.0;   // px between caption lines (the font's 12-unit line feed)
 constexpr Rgba kBorder{90, 90, 100};
+constexpr Rgba kMark{235, 50, 50};  // the marked tile's border and caption
 }  // namespace
 
 ContactSheet::ContactSheet(ContactSheetOptions options) : options_(options) {
@@ -19,12 +21,14 @@ ContactSheet::ContactSheet(ContactSheetOptions options) : options_(options) {
   options_.columns = std::max(0, options_.columns);
 }
 
-void ContactSheet::add(const Image& frame, double time) {
+void ContactSheet::add(const Image& frame, double time, const std::string& note, bool marked) {
   const int w = options_.tile_width;
   const double aspect = frame.width > 0 ? static_cast<double>(frame.height) / frame.width : 1.0;
   const int h = std::clamp(static_cast<int>(std::lround(w * aspect)), 1, 4 * w);
-  tiles_.push_back(resize(frame, w, h));
+  tiles_.push_back(frame.width == w && frame.height == h ? frame : resize(frame, w, h));
   times_.push_back(time);
+  notes_.push_back(note);
+  marked_.push_back(marked);
 }
 
 int ContactSheet::columns() const {
@@ -40,7 +44,9 @@ int ContactSheet::cellHeight() const {
 }
 
 int ContactSheet::captionHeight() const {
-  return static_cast<int>(kCaptionText) + 10;
+  const bool notes =
+      std::any_of(notes_.begin(), notes_.end(), [](const auto& n) { return !n.empty(); });
+  return static_cast<int>(kCaptionText) + 10 + (notes ? static_cast<int>(kCaptionRow) : 0);
 }
 
 Vec2 ContactSheet::tileOrigin(std::size_t i) const {
@@ -72,16 +78,23 @@ Scene ContactSheet::scene() const {
     const Vec2 o = tileOrigin(i);
     const double w = tiles_[i].width, h = tiles_[i].height;
     // The border sits just outside the tile, which is pasted over its inside.
+    const double b = marked_[i] ? 3.0 : 1.0;  // px, half the border's width
     s.add(
-        Stroke{{o + Vec2{-1, -1}, o + Vec2{w + 1, -1}, o + Vec2{w + 1, h + 1}, o + Vec2{-1, h + 1}},
-               kBorder,
-               1.0,
+        Stroke{{o + Vec2{-b, -b}, o + Vec2{w + b, -b}, o + Vec2{w + b, h + b}, o + Vec2{-b, h + b}},
+               marked_[i] ? kMark : kBorder,
+               2 * b,
                true},
-        Space::Pixel, "tile " + std::to_string(i));
+        Space::Pixel, (marked_[i] ? "marked tile " : "tile ") + std::to_string(i));
     char caption[48];
-    std::snprintf(caption, sizeof caption, "t %.2f s", times_[i]);
-    s.add(Text{o + Vec2{w / 2, h + 7}, caption, palette::kText, kCaptionText, Align::Centre},
-          Space::Pixel, "caption " + std::to_string(i));
+    std::snprintf(caption, sizeof caption, "t %.2f s%s", times_[i], marked_[i] ? " <- here" : "");
+    const Rgba colour = marked_[i] ? kMark : palette::kText;
+    s.add(Text{o + Vec2{w / 2, h + 7}, caption, colour, kCaptionText, Align::Centre}, Space::Pixel,
+          "caption " + std::to_string(i));
+    if (!notes_[i].empty()) {
+      s.add(Text{o + Vec2{w / 2, h + 7 + kCaptionRow}, notes_[i], colour, kCaptionText,
+                 Align::Centre},
+            Space::Pixel, "note " + std::to_string(i));
+    }
   }
   return s;
 }

@@ -23,6 +23,7 @@ constexpr double kMarkRadius = 0.008;  // m, penalty and centre marks
 constexpr double kCrossArm = 0.015;    // m, half the span of a free-ball mark or a target cross
 constexpr int kHeaderRows = 3;
 constexpr int kFooterRows = 2;
+constexpr int kMaxLegendWidth = 4096;  // px
 
 // Text and line sizes grow with the frame: 2 font units per px-unit at 800x700.
 struct Metrics {
@@ -38,6 +39,11 @@ struct Metrics {
 Metrics metricsFor(const FrameOptions& o) {
   const double k = std::min(o.width / 800.0, o.height / 700.0) * 2.0;
   return {std::max(1.0, std::round(std::isfinite(k) ? k : 1.0))};
+}
+
+// px at the bottom of a frame for the legend band (0 without it).
+double legendBand(const FrameOptions& o, const Metrics& m) {
+  return o.legend ? legendHeight(o.width - 2 * m.pad(), m.text()) + 2 * m.pad() : 0.0;
 }
 
 std::string format(const char* fmt, double value) {
@@ -97,8 +103,13 @@ class FrameBuilder {
     for (Team t : {Team::Blue, Team::Yellow}) {
       for (int id = 0; id < sim::kRobotsPerTeam; ++id) label(t, id);
     }
-    header();
+    if (o_.header) header();
     if (o_.overlays.active_path) footer();
+    if (o_.legend) {
+      const double h = o_.height, top = h - legendBand(o_, m_), w = o_.width;
+      addPx(Fill{{{0, top}, {w, top}, {w, h}, {0, h}}, palette::kBackground}, "legend");
+      addLegend(scene_, {m_.pad(), top + m_.pad(), w - m_.pad(), h - m_.pad()}, m_.text());
+    }
     return std::move(scene_);
   }
 
@@ -239,8 +250,9 @@ class FrameBuilder {
         "label " + name(t, id));
   }
 
-  // Row 1: time | score | half; row 2: the referee's command; row 3: each team's state, the
-  // team defending the left goal on the left. Texts are cut to their share of the width.
+  // Row 1: the half and its clock | score | match time; row 2: the referee's command and how
+  // long it has lasted; row 3: each team's end and state, the team defending the left goal on
+  // the left. Texts are cut to their share of the width.
   void header() {
     const double w = o_.width, x0 = m_.pad(), x1 = w - m_.pad();
     const double third = w / 3 - 2 * m_.pad(), half = w / 2 - 2 * m_.pad();
@@ -254,29 +266,32 @@ class FrameBuilder {
     };
     const auto& c = in_.snapshot.command;
     const Team left = world().left_team, right = sim::other(left);
-    text(0, x0, Align::Start, third, "t " + format("%.2f", world().time) + " s", palette::kText,
-         "header time");
+    const double clock = in_.command_age >= 0.0 ? in_.half_clock : c.half_time;
+    text(0, x0, Align::Start, third, halfName(c.half) + " " + format("%.1f", clock) + " s",
+         palette::kText, "header half");
     text(0, w / 2, Align::Centre, third,
          teamName(left) + " " + std::to_string(world().score.of(left)) + " - " +
              std::to_string(world().score.of(right)) + " " + teamName(right),
          palette::kText, "header score");
-    text(0, x1, Align::End, third,
-         std::string(sim::toString(c.half)) + " " + format("%.1f", c.half_time) + " s",
-         palette::kText, "header half");
-    text(1, w / 2, Align::Centre, w - 2 * m_.pad(), "referee: " + refereeText(c), palette::kText,
-         "header referee");
+    text(0, x1, Align::End, third, "t " + format("%.2f", world().time) + " s", palette::kText,
+         "header time");
+    const std::string age =
+        in_.command_age >= 0.0 ? " for " + format("%.1f", in_.command_age) + " s" : "";
+    text(1, w / 2, Align::Centre, w - 2 * m_.pad(), "referee: " + refereeText(c) + age,
+         palette::kText, "header referee");
     auto state = [&](Team t) {
       const std::string& s = in_.labels[sim::index(t)].team_state;
-      return teamName(t) + ": " + (s.empty() ? "-" : s);
+      return teamName(t) + " defends " + (t == left ? "left" : "right") + ": " +
+             (s.empty() ? "-" : s);
     };
-    text(2, x0, Align::Start, half, state(left), palette::teamText(left),
+    text(2, x0, Align::Start, half, "< " + state(left), palette::teamText(left),
          "header state " + teamName(left));
-    text(2, x1, Align::End, half, state(right), palette::teamText(right),
+    text(2, x1, Align::End, half, state(right) + " >", palette::teamText(right),
          "header state " + teamName(right));
   }
 
   void footer() {
-    const double w = o_.width, h = o_.height, top = h - m_.band(kFooterRows);
+    const double w = o_.width, h = o_.height - legendBand(o_, m_), top = h - m_.band(kFooterRows);
     addPx(Fill{{{0, top}, {w, top}, {w, h}, {0, h}}, palette::kBackground}, "footer");
     double y = top + m_.pad();
     for (Team t : {Team::Blue, Team::Yellow}) {
@@ -298,12 +313,165 @@ class FrameBuilder {
   Scene scene_;
 };
 
+// One legend entry: a sample drawn in a square of `size` px at `at` (top-left), then a caption.
+struct LegendEntry {
+  std::string caption;
+  void (*sample)(Scene&, Vec2 at, double size);
+};
+
+void legendLine(Scene& s, Vec2 a, Vec2 b, Rgba c, double w, double dash = 0, double gap = 0) {
+  s.add(Stroke{{a, b}, c, w, false, dash, gap}, Space::Pixel, "legend sample");
+}
+
+void legendCross(Scene& s, Vec2 c, double k, Rgba colour, double w) {
+  legendLine(s, c + Vec2{-k, -k}, c + Vec2{k, k}, colour, w);
+  legendLine(s, c + Vec2{-k, k}, c + Vec2{k, -k}, colour, w);
+}
+
+void legendRobot(Scene& s, Vec2 at, double size, bool enabled) {
+  const double u = size / 14.0;
+  auto colour = [&](Rgba c) { return enabled ? c : palette::disabled(c); };
+  const Vec2 c = at + Vec2{size / 2, size / 2};
+  auto box = [&](double x0, double y0, double x1, double y1, Rgba col) {
+    s.add(Fill{{c + Vec2{x0, y0}, c + Vec2{x1, y0}, c + Vec2{x1, y1}, c + Vec2{x0, y1}}, col},
+          Space::Pixel, "legend sample");
+  };
+  box(-7 * u, -7 * u, 7 * u, 7 * u, colour(palette::kBlue));
+  box(-6 * u, -3 * u, -1 * u, 3 * u, colour(palette::id(0)));
+  legendLine(s, c, c + Vec2{7 * u, 0}, palette::kHeading, 2 * u);
+}
+
+const std::vector<LegendEntry>& legendEntries() {
+  static const std::vector<LegendEntry> entries{
+      {"ball",
+       [](Scene& s, Vec2 at, double size) {
+         s.add(Circle{at + Vec2{size / 2, size / 2}, size * 0.3, palette::kBall}, Space::Pixel,
+               "legend sample");
+       }},
+      {"robot: team colour, id patch, heading",
+       [](Scene& s, Vec2 at, double size) { legendRobot(s, at, size, true); }},
+      {"id 0 red, 1 green, 2 magenta",
+       [](Scene& s, Vec2 at, double size) {
+         for (int id = 0; id < 3; ++id) {
+           const double x = at.x + id * size / 3, w = size / 3 - 1;
+           s.add(Fill{{{x, at.y + size * 0.25},
+                       {x + w, at.y + size * 0.25},
+                       {x + w, at.y + size * 0.75},
+                       {x, at.y + size * 0.75}},
+                      palette::id(id)},
+                 Space::Pixel, "legend sample");
+         }
+       }},
+      {"switched off", [](Scene& s, Vec2 at, double size) { legendRobot(s, at, size, false); }},
+      {"robot's target (dashed from the robot)",
+       [](Scene& s, Vec2 at, double size) {
+         const Rgba c = withAlpha(palette::kBlueText, 200);
+         legendLine(s, at + Vec2{0, size}, at + Vec2{size * 0.7, size * 0.3}, c, size / 14,
+                    4 * size / 14, 3 * size / 14);
+         legendCross(s, at + Vec2{size * 0.7, size * 0.3}, size * 0.25, c, 1.5 * size / 14);
+       }},
+      {"trail: last seconds, fading",
+       [](Scene& s, Vec2 at, double size) {
+         for (int k = 0; k < 4; ++k) {
+           const auto alpha = static_cast<std::uint8_t>(60 + 45 * k);
+           legendLine(s, at + Vec2{k * size / 4, size * (0.8 - 0.15 * k)},
+                      at + Vec2{(k + 1) * size / 4, size * (0.65 - 0.15 * k)},
+                      withAlpha(palette::kYellow, alpha), size / 7);
+         }
+       }},
+      {"free-ball mark",
+       [](Scene& s, Vec2 at, double size) {
+         legendCross(s, at + Vec2{size / 2, size / 2}, size * 0.3, palette::kLine, size / 14);
+       }},
+      {"penalty / centre mark",
+       [](Scene& s, Vec2 at, double size) {
+         s.add(Circle{at + Vec2{size / 2, size / 2}, size * 0.15, palette::kLine}, Space::Pixel,
+               "legend sample");
+       }},
+      {"goal, tinted by its defender",
+       [](Scene& s, Vec2 at, double size) {
+         s.add(Fill{{at, at + Vec2{size, 0}, at + Vec2{size, size}, at + Vec2{0, size}},
+                    withAlpha(palette::kYellow, 70)},
+               Space::Pixel, "legend sample");
+         legendLine(s, at, at + Vec2{0, size}, palette::kLine, size / 14);
+       }},
+  };
+  return entries;
+}
+
+// Where each entry goes: rows filled left to right. Returns the entries' top-left corners.
+std::vector<Vec2> legendLayout(double width, double text, double* height) {
+  const double size = text * 1.5, gap = text, row = size + text * 0.6;
+  std::vector<Vec2> at;
+  double x = 0, y = 0;
+  for (const auto& e : legendEntries()) {
+    const double w = size + text * 0.6 + textWidth(e.caption, text);
+    if (x > 0 && x + w > width) {
+      x = 0;
+      y += row;
+    }
+    at.push_back({x, y});
+    x += w + gap;
+  }
+  if (height) *height = y + size;
+  return at;
+}
+
 }  // namespace
+
+std::string halfName(sim::Half half) {
+  switch (half) {
+    case sim::Half::First:
+      return "1st half";
+    case sim::Half::Second:
+      return "2nd half";
+    case sim::Half::OvertimeFirst:
+      return "overtime 1";
+    case sim::Half::OvertimeSecond:
+      return "overtime 2";
+    case sim::Half::PenaltyShootouts:
+      return "shoot-out";
+    case sim::Half::None:
+      break;
+  }
+  return "no half";
+}
+
+double legendHeight(double width, double text) {
+  double h = 0;
+  (void)legendLayout(width, text, &h);
+  return h;
+}
+
+void addLegend(Scene& scene, const Rect& area, double text) {
+  const double size = text * 1.5;
+  const auto at = legendLayout(area.width(), text, nullptr);
+  const auto& entries = legendEntries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Vec2 o{area.x0 + at[i].x, area.y0 + at[i].y};
+    entries[i].sample(scene, o, size);
+    scene.add(Text{o + Vec2{size + text * 0.6, size / 2}, entries[i].caption, palette::kText, text,
+                   Align::Start, Align::Centre},
+              Space::Pixel, "legend " + entries[i].caption);
+  }
+}
+
+Scene buildLegendScene(int width) {
+  constexpr double kText = 14.0, kPad = 10.0;  // px
+  width = std::clamp(width, 64, kMaxLegendWidth);
+  Scene s;
+  s.width = width;
+  s.height = static_cast<int>(std::ceil(legendHeight(width - 2 * kPad, kText) + 2 * kPad));
+  s.background = palette::kBackground;
+  addLegend(s, {kPad, kPad, width - kPad, s.height - kPad}, kText);
+  return s;
+}
 
 View frameView(const sim::FieldModel& f, const FrameOptions& o) {
   const Metrics m = metricsFor(o);
-  const double top = m.band(kHeaderRows);
-  const double bottom = o.height - (o.overlays.active_path ? m.band(kFooterRows) : 0.0);
+  const double top = o.header ? m.band(kHeaderRows) : 0.0;
+  const double bottom =
+      o.height - (o.overlays.active_path ? m.band(kFooterRows) : 0.0) - legendBand(o, m);
   const double hx = f.halfLength() + f.goal_depth + f.wall_thickness + kFieldMargin;
   const double hy = f.halfWidth() + f.wall_thickness + kFieldMargin;
   return View::fit({-hx, -hy, hx, hy}, {0.0, top, static_cast<double>(o.width), bottom});

@@ -68,3 +68,21 @@ TEST_CASE("odd options and frames are tamed, not trusted") {
   CHECK(image.width >= 16);
   CHECK(image.height <= 2 * (4 * 16 + 64));
 }
+
+TEST_CASE("a marked tile has a red border and caption; notes go on a second caption line") {
+  ContactSheet sheet({0, 100, 8});
+  sheet.add(Image(100, 80, shade(1)), 1.0, "GAME_ON 1.0 s, 0-0");
+  sheet.add(Image(100, 80, shade(2)), 1.5, "STOP 0.2 s, 0-0", true);
+  const Scene s = sheet.scene();
+  CHECK(std::get<Text>(s.find("caption 1")->shape).text == "t 1.50 s <- here");
+  CHECK(std::get<Text>(s.find("note 0")->shape).text == "GAME_ON 1.0 s, 0-0");
+  REQUIRE(s.find("marked tile 1") != nullptr);
+  CHECK(s.find("marked tile 0") == nullptr);
+  const Image image = sheet.compose(backend());
+  const Vec2 o = sheet.tileOrigin(1);
+  const Rgba border = image.at(static_cast<int>(o.x) - 2, static_cast<int>(o.y) + 40);
+  CHECK(border.r > 200);
+  CHECK(border.g < 80);
+  // A frame already at the tile's size is kept pixel for pixel.
+  CHECK(image.at(static_cast<int>(o.x), static_cast<int>(o.y)) == shade(2));
+}

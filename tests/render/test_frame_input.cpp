@@ -63,3 +63,36 @@ TEST_CASE("an index past the end is clamped and an empty recording is bad input"
   CHECK(frameInput(rec, 100000, 1.0).snapshot.world.tick == 599);
   CHECK_THROWS_AS(frameInput(vsss::sim::Recording{}, 0), std::invalid_argument);
 }
+
+TEST_CASE("the half's clock runs in GAME_ON only and each command's age counts from its tick") {
+  auto rec = rolling();
+  // STOP at tick 120 (half time 2.0 s), GAME_ON again at tick 240.
+  using vsss::sim::Foul;
+  for (std::size_t k = 0; k < rec.snapshots.size(); ++k) {
+    auto& c = rec.snapshots[k].command;
+    c.half = vsss::sim::Half::First;
+    if (k < 120) {
+      c.foul = Foul::GameOn;
+    } else if (k < 240) {
+      c.foul = Foul::Stop;
+      c.half_time = 2.0;
+    } else {
+      c.foul = Foul::GameOn;
+      c.half_time = 2.0;
+    }
+  }
+  rec.events.push_back({120, vsss::sim::EventKind::Referee, std::nullopt, "STOP"});
+  rec.events.push_back({150, vsss::sim::EventKind::Note, Team::Blue, "bt Coach: RUNNING"});
+  rec.events.push_back({240, vsss::sim::EventKind::Referee, std::nullopt, "GAME_ON"});
+  const FrameInput start = frameInput(rec, 60, 0.0);
+  CHECK(start.command_age == Approx(1.0));  // no event yet: in force since the start
+  CHECK(start.half_clock == Approx(1.0));
+  const FrameInput stopped = frameInput(rec, 200, 0.0);
+  CHECK(stopped.command_age == Approx(80 / 60.0));
+  CHECK(stopped.half_clock == Approx(2.0));  // the clock stands still in STOP
+  const auto ticks = refereeTicks(rec);
+  CHECK(ticks == std::vector<std::int64_t>{120, 240});
+  const FrameInput playing = frameInput(rec, 300, 0.0, &ticks);
+  CHECK(playing.command_age == Approx(1.0));
+  CHECK(playing.half_clock == Approx(3.0));
+}

@@ -6,6 +6,7 @@
 #include "frame_fixtures.h"
 #include "vsss/render/frame.h"
 #include "vsss/render/palette.h"
+#include "vsss/render/text.h"
 
 using namespace vsss::render;
 using vsss::sim::Team;
@@ -112,17 +113,56 @@ TEST_CASE("each robot's label shows its id and role") {
   CHECK(textOf(buildFrameScene(unlabelled, {}, {}), "label blue 1").text == "1");
 }
 
-TEST_CASE("the header shows time, half, score, the referee's command and each team_state") {
+TEST_CASE("the header shows the half's clock, score, the referee's command, ends and states") {
   FrameInput in = test::sampleFrame();
   in.snapshot.command = {vsss::sim::Foul::FreeBall, Team::Yellow, vsss::sim::Quadrant::Q2,
                          vsss::sim::Half::First, 12.5};
-  const Scene s = buildFrameScene(in, {}, {});
+  Scene s = buildFrameScene(in, {}, {});
   CHECK(textOf(s, "header time").text == "t 12.57 s");
-  CHECK(textOf(s, "header half").text == "FIRST_HALF 12.5 s");
+  // Without the recording's timing the command's own half time stands in for the clock.
+  CHECK(textOf(s, "header half").text == "1st half 12.5 s");
   CHECK(textOf(s, "header score").text == "blue 2 - 1 yellow");
   CHECK(textOf(s, "header referee").text == "referee: FREE_BALL yellow Q2");
-  CHECK(textOf(s, "header state blue").text == "blue: attacking");
-  CHECK(textOf(s, "header state yellow").text == "yellow: defending");
+  CHECK(textOf(s, "header state blue").text == "< blue defends left: attacking");
+  CHECK(textOf(s, "header state yellow").text == "yellow defends right: defending >");
+  in.half_clock = 47.25;
+  in.command_age = 3.0;
+  in.snapshot.command.half = vsss::sim::Half::Second;
+  s = buildFrameScene(in, {}, {});
+  CHECK(textOf(s, "header half").text == "2nd half 47.2 s");
+  CHECK(textOf(s, "header referee").text == "referee: FREE_BALL yellow Q2 for 3.0 s");
+}
+
+TEST_CASE("a legend names every mark and overlay, in a band or on its own") {
+  const Scene legend = buildLegendScene(800);
+  for (const char* tag :
+       {"legend ball", "legend free-ball mark", "legend penalty / centre mark",
+        "legend robot's target (dashed from the robot)", "legend trail: last seconds, fading",
+        "legend switched off", "legend goal, tinted by its defender"}) {
+    INFO(tag);
+    CHECK(legend.find(tag) != nullptr);
+  }
+  CHECK(legend.height > 20);
+  CHECK(legend.height < 200);
+  for (const Item* item : legend.findAll("legend ")) {
+    if (const auto* t = std::get_if<Text>(&item->shape)) {
+      CHECK(t->anchor.x + textWidth(t->text, t->height) <= legend.width);
+      CHECK(t->anchor.y + t->height <= legend.height);
+    }
+  }
+  FrameOptions o;
+  const View plain = frameView({}, o);
+  o.legend = true;
+  const Scene framed = buildFrameScene(test::sampleFrame(), {}, o);
+  CHECK(framed.find("legend ball") != nullptr);
+  // The field shrinks to make room at the bottom.
+  CHECK(framed.view.scale_x < plain.scale_x);
+  // Tiles leave the header out and use the whole height.
+  o.legend = false;
+  o.header = false;
+  const Scene tile = buildFrameScene(test::sampleFrame(), {}, o);
+  CHECK(tile.find("header score") == nullptr);
+  CHECK(tile.view.scale_x > plain.scale_x);
 }
 
 TEST_CASE("the team defending the left goal comes first in the score and the header") {

@@ -3,6 +3,7 @@
 // `vsss replay` and the scenario failure reports.
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,17 +18,31 @@ struct FrameWindowOptions {
   double trail = 2.0;          // s of past positions in the trails
   int sheet_frames = 16;       // frames on the contact sheet, >= 1
   bool progress = false;       // redraw a progress line on stderr
+  // A snapshot index to mark (a failure): the frames are aligned so it is drawn, it is on the
+  // contact sheet (evenly spaced frames around it) and its tile is marked.
+  std::optional<std::size_t> mark;
+  // Also the window as a video: an animated PNG for a path ending in .png (written by us), or
+  // any format ffmpeg knows (e.g. .mp4, .webm, .gif) through Debian's ffmpeg when installed.
+  std::string video;
 };
 
 struct FrameWindow {
-  std::vector<std::string> frames;  // file names, in order, relative to the output directory
-  std::vector<double> times;        // s, of each frame
-  std::string contact_sheet;        // path
+  std::vector<std::string> frames;    // file names, in order, relative to the output directory
+  std::vector<double> times;          // s, of each frame
+  std::vector<std::size_t> indices;   // snapshot index of each frame
+  std::string contact_sheet;          // path
+  std::string legend;                 // path of legend.png: what each mark and overlay means
+  std::optional<std::size_t> marked;  // frame number of the marked snapshot
 };
 
-// Snapshot indices [first, last] of `rec` into `out` (created if missing) as frame_000000.png...
-// and contact_sheet.png. Throws std::invalid_argument for an empty or out-of-range window or an
-// output that cannot be written.
+// Whether `path` asks for a video through ffmpeg (not an animated PNG), and whether ffmpeg is
+// on the PATH.
+bool videoNeedsFfmpeg(const std::string& path);
+bool ffmpegInstalled();
+
+// Snapshot indices [first, last] of `rec` into `out` (created if missing) as frame_000000.png...,
+// contact_sheet.png and legend.png. Throws std::invalid_argument for an empty or out-of-range
+// window, an output that cannot be written, or a video that needs ffmpeg when it is missing.
 FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::size_t last,
                              const std::filesystem::path& out, const FrameWindowOptions& options);
 

@@ -2,6 +2,7 @@
 // A contact sheet: many frames shrunk to tiles in a grid, each captioned with its time, in one
 // picture. Layout and captions are a Scene drawn by a Backend; the tiles are pasted in after.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "vsss/render/backend.h"
@@ -20,12 +21,13 @@ class ContactSheet {
  public:
   explicit ContactSheet(ContactSheetOptions options = {});
 
-  // Shrinks `frame` to a tile right away (so a long window does not keep full frames) and
-  // captions it with `time` (s).
-  void add(const Image& frame, double time);
+  // Shrinks `frame` to a tile right away (so a long window does not keep full frames; a frame
+  // already tile_width wide is kept as it is) and captions it with `time` (s) and, on a second
+  // line, `note`. A `marked` tile gets a thick red border and a red caption ending "<- here".
+  void add(const Image& frame, double time, const std::string& note = {}, bool marked = false);
   std::size_t size() const { return tiles_.size(); }
 
-  // Background, a caption ("t 12.35 s") and a border per tile, in pixels.
+  // Background, a caption ("t 12.35 s", the note below) and a border per tile, in pixels.
   Scene scene() const;
   // Top-left pixel of tile `i` in the sheet.
   Vec2 tileOrigin(std::size_t i) const;
@@ -40,6 +42,8 @@ class ContactSheet {
   ContactSheetOptions options_;
   std::vector<Image> tiles_;
   std::vector<double> times_;  // s
+  std::vector<std::string> notes_;
+  std::vector<bool> marked_;
 };
 
 }  // namespace vsss::render

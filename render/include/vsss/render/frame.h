@@ -3,6 +3,8 @@
 // for the overlays, the recent past) becomes a Scene in field coordinates. No GL here.
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "vsss/render/scene.h"
@@ -32,12 +34,19 @@ struct FrameInput {
   sim::Snapshot snapshot;
   std::array<sim::TeamLabels, sim::kTeams> labels;  // [index(team)]: roles, team_state, path
   Trails trails;
+  // The half's running clock (s of play into it) and how long the referee's current command has
+  // been in force (s). frameInput() works them out from the recording; without it (0, -1) the
+  // header shows the command's own half time and no duration.
+  double half_clock = 0.0;
+  double command_age = -1.0;
 };
 
 struct FrameOptions {
   int width = 800;   // px
   int height = 700;  // px
   Overlays overlays;
+  bool header = true;   // false for contact-sheet tiles, captioned instead
+  bool legend = false;  // a band at the bottom saying what each mark and overlay is
   double robot_size = sim::RobotModel{}.size;    // m, side of the square
   double ball_radius = sim::BallModel{}.radius;  // m
 };
@@ -51,10 +60,27 @@ View frameView(const sim::FieldModel& field, const FrameOptions& options);
 Scene buildFrameScene(const FrameInput& input, const sim::FieldModel& field,
                       const FrameOptions& options);
 
-// Snapshot `index` of `recording` (clamped to the last one) with the labels in force at its tick
-// and the positions of the preceding `trail_seconds` (s) as trails. Throws std::invalid_argument
-// for a recording without snapshots.
+// The ticks of the recording's referee commands, in order: what frameInput() searches for the
+// current command's start. Callers drawing many frames compute it once.
+std::vector<std::int64_t> refereeTicks(const sim::Recording& recording);
+
+// Snapshot `index` of `recording` (clamped to the last one) with the labels in force at its tick,
+// the positions of the preceding `trail_seconds` (s) as trails, the half's clock and the age of
+// the referee's command. `referee_ticks`: refereeTicks(recording), or null to work it out here.
+// Throws std::invalid_argument for a recording without snapshots.
 FrameInput frameInput(const sim::Recording& recording, std::size_t index,
-                      double trail_seconds = 2.0);
+                      double trail_seconds = 2.0,
+                      const std::vector<std::int64_t>* referee_ticks = nullptr);
+
+// What a frame's marks and overlays mean, as a band of samples with captions inside `area`
+// (pixels) of `scene`, with `text` px capitals. Items are tagged "legend ...".
+void addLegend(Scene& scene, const Rect& area, double text);
+// The height (px) addLegend needs at `width` px and `text` px capitals.
+double legendHeight(double width, double text);
+// The legend alone, `width` px wide: what a report shows next to its frames.
+Scene buildLegendScene(int width = 800);
+
+// "1st half", "2nd half", "overtime 1", "overtime 2", "shoot-out" (or "no half").
+std::string halfName(sim::Half half);
 
 }  // namespace vsss::render
