@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <memory>
+#include <tuple>
 
 #include "vsss/app/policies.h"
 #include "vsss/app/scenario_runner.h"
@@ -32,6 +34,33 @@ std::string formatTime(double t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f s", t);
   return buf;
+}
+
+// m from `p` to the nearest point of `r` (0 inside): regions are boxes in the world frame.
+double distanceOutside(const Region& r, sim::Vec2 p, const sim::FieldModel& f, sim::Team left) {
+  const double s = sim::sign(r.team == left ? sim::Side::Left : sim::Side::Right);
+  const double hx = f.halfLength();
+  double x0 = r.x0, x1 = r.x1, y0 = r.y0, y1 = r.y1;
+  auto span = [&](double a, double b, double half_width) {
+    x0 = std::min(s * a, s * b);
+    x1 = std::max(s * a, s * b);
+    y0 = -half_width;
+    y1 = half_width;
+  };
+  switch (r.kind) {
+    case Region::Kind::Box:
+      break;
+    case Region::Kind::GoalArea:
+      span(hx - f.goal_area_depth, hx, f.goal_area_width / 2);
+      break;
+    case Region::Kind::Goal:
+      span(hx, hx + f.goal_depth, f.goal_width / 2);
+      break;
+    case Region::Kind::Half:
+      return std::max(0.0, -s * p.x);
+  }
+  const double dx = std::max({x0 - p.x, 0.0, p.x - x1}), dy = std::max({y0 - p.y, 0.0, p.y - y1});
+  return std::hypot(dx, dy);
 }
 
 // Everything the conditions look at, kept up to date tick by tick.
@@ -68,8 +97,9 @@ class Watch {
     }
   }
 
-  // Whether `c` holds now; `why` says what was seen when it does not.
-  bool holds(const Condition& c, std::string& why) const {
+  // Whether `c` holds now; `why` says what was seen when it does not; `value` gets the checked
+  // number when there is one (see quantityOf).
+  bool holds(const Condition& c, std::string& why, double& value) const {
     const sim::WorldState& w = m_.world().state();
     const sim::FieldModel& f = m_.world().field();
     const int t = sim::index(c.team);
@@ -100,6 +130,7 @@ class Watch {
         for (const auto& g : m_.referee().goals())
           goals += !g.annulled && g.scorer == c.team ? 1 : 0;
         why = std::to_string(goals) + " goals by " + std::string(sim::toString(c.team));
+        value = goals;
         return goals > 0;
       }
       case K::Foul: {
@@ -121,6 +152,7 @@ class Watch {
         std::snprintf(buf, sizeof buf, "the ball is at (%.3f, %.3f)", w.ball.position.x,
                       w.ball.position.y);
         why = buf;
+        value = distanceOutside(c.region, w.ball.position, f, w.left_team);
         return c.region.contains(w.ball.position, f, w.left_team);
       }
       case K::RobotIn: {
@@ -128,6 +160,7 @@ class Watch {
         char buf[64];
         std::snprintf(buf, sizeof buf, "the robot is at (%.3f, %.3f)", p.x, p.y);
         why = buf;
+        value = distanceOutside(c.region, p, f, w.left_team);
         return c.region.contains(p, f, w.left_team);
       }
       case K::ValidRoles: {
@@ -156,10 +189,12 @@ class Watch {
       }
       case K::RoleChangeRate:
         why = std::to_string(changes_[t].size()) + " role changes in the last second";
+        value = static_cast<double>(changes_[t].size());
         return static_cast<int>(changes_[t].size()) <= c.max_changes;
       case K::StillDuringStop: {
         const int moves = m_.counters(c.team).moves_while_stopped;
         why = std::to_string(moves) + " ticks of wheel commands outside GAME_ON";
+        value = moves;
         return moves == 0;
       }
     }
@@ -174,6 +209,27 @@ class Watch {
   std::array<strategy::RoleAssignment, sim::kTeams> last_roles_{}, prev_roles_{};
   std::array<std::deque<double>, sim::kTeams> changes_;
 };
+
+// What a condition's number is and its limit, or an empty name when it has none.
+std::pair<std::string, std::optional<double>> quantityOf(const Condition& c) {
+  const std::string team(sim::toString(c.team));
+  switch (c.kind) {
+    case K::Goal:
+      return {"goals by " + team, 1.0};
+    case K::BallIn:
+      return {"ball's distance outside " + c.region.describe() + " (m)", 0.0};
+    case K::RobotIn:
+      return {team + " " + std::to_string(c.robot) + "'s distance outside " + c.region.describe() +
+                  " (m)",
+              0.0};
+    case K::RoleChangeRate:
+      return {team + " role changes in the last second", static_cast<double>(c.max_changes)};
+    case K::StillDuringStop:
+      return {team + " ticks of wheel commands outside GAME_ON", 0.0};
+    default:
+      return {"", std::nullopt};
+  }
+}
 
 void applyEvent(const Scenario& s, const TimelineEvent& e, sim::Match& m) {
   sim::World& w = m.world();
@@ -259,7 +315,11 @@ ScenarioResult runScenario(const Scenario& s, const RunOptions& options) {
   for (const auto& c : s.eventually) items.push_back({&c, "eventually"});
   for (const auto& c : s.always) items.push_back({&c, "always"});
   for (const auto& c : s.never) items.push_back({&c, "never"});
-  for (const Item& it : items) out.expectations.push_back({it.section, it.c->describe()});
+  for (const Item& it : items) {
+    out.expectations.push_back({it.section, it.c->describe()});
+    std::tie(out.expectations.back().quantity, out.expectations.back().threshold) =
+        quantityOf(*it.c);
+  }
 
   Watch watch(s, m);
   std::size_t next_event = 0;
@@ -288,7 +348,9 @@ ScenarioResult runScenario(const Scenario& s, const RunOptions& options) {
       ExpectationResult& r = out.expectations[i];
       const Condition& c = *items[i].c;
       std::string why;
-      const bool holds = watch.holds(c, why);
+      double value = std::nan("");
+      const bool holds = watch.holds(c, why, value);
+      if (std::isfinite(value) && !r.quantity.empty()) r.series.emplace_back(now, value);
       if (items[i].section == "eventually") {
         if (r.outcome == Outcome::Passed) continue;
         if (holds) {

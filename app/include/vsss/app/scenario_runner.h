@@ -4,6 +4,7 @@
 // plays on briefly so a report can show what followed).
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vsss/app/scenario.h"
@@ -18,6 +19,11 @@ struct ExpectationResult {
   Outcome outcome = Outcome::NotReached;
   std::optional<double> time;  // s: when a goal was met, or an expectation broke
   std::string detail;          // why it failed
+  // The checked quantity tick by tick when it is a number (a count, a distance), for a report's
+  // plot: what it is, the limit it must reach or stay within, and (time s, value) samples.
+  std::string quantity;
+  std::optional<double> threshold;
+  std::vector<std::pair<double, double>> series;
 };
 
 // "PASS", "FAIL", or "----" for an expectation the run did not reach.
