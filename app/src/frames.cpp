@@ -168,6 +168,7 @@ FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::
                                                          o.frame.height / o.frame.width)));
   tile.header = false;
   tile.legend = false;
+  tile.overlays.active_path = false;  // its footer text would be unreadable at that size
   render::ContactSheet sheet({0, tile_w, 8});
   const std::vector<std::int64_t> referee_ticks = render::refereeTicks(rec);
   std::optional<VideoOut> video;
