@@ -3,11 +3,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "vsss/app/frames.h"
 #include "vsss/render/image.h"
 #include "vsss/sim/recording.h"
 
@@ -90,6 +92,33 @@ TEST_CASE("render defaults to the whole recording and limits the contact sheet")
   CHECK_FALSE(fs::exists(out / "frame_000004.png"));
   const auto sheet = vsss::render::readPng((out / "contact_sheet.png").string());
   CHECK(sheet.width == 8 + 2 * (320 + 8));  // two tiles side by side
+}
+
+TEST_CASE("render --video writes the window as an animated PNG, or through ffmpeg when present") {
+  const fs::path out = outDir("video");
+  const std::string apng = (out / "window.png").string();
+  REQUIRE(render({recordingFile(), "--from", "0.5", "--to", "1.0", "--every", "6", "--size",
+                  "320x280", "--out", out.string(), "--video", apng}) == 0);
+  // Its first frame is the first PNG frame; six frames at 10 frames/s follow in it.
+  CHECK(vsss::render::readPng(apng) == vsss::render::readPng((out / "frame_000000.png").string()));
+  std::ifstream in(apng, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t frames = 0;
+  for (auto at = bytes.find("fcTL"); at != std::string::npos; at = bytes.find("fcTL", at + 1)) {
+    ++frames;
+  }
+  CHECK(frames == 6);
+  CHECK(fs::exists(out / "legend.png"));
+  const std::string mp4 = (out / "window.mp4").string();
+  const int rc = render({recordingFile(), "--from", "0.5", "--to", "0.6", "--size", "320x280",
+                         "--out", out.string(), "--video", mp4});
+  if (vsss::app::ffmpegInstalled()) {
+    CHECK(rc == 0);
+    CHECK(fs::file_size(mp4) > 0);
+  } else {
+    CHECK(rc == 2);  // says how to get ffmpeg or an animated PNG instead
+    CHECK_FALSE(fs::exists(mp4));
+  }
 }
 
 TEST_CASE("render rejects missing or unreadable files with exit code 2") {
