@@ -1,5 +1,5 @@
-// vsss render: frames of a recording as numbered PNG files plus a contact sheet, drawn off-screen
-// (no display, no GPU).
+// vsss render: frames of a recording as numbered PNG files plus a contact sheet and a legend,
+// and optionally a video, drawn off-screen (no display, no GPU).
 #include <unistd.h>
 
 #include <cstdio>
@@ -87,7 +87,11 @@ int runRender(int argc, char** argv) {
         "trail", "Seconds of past positions in the trails (0..60)",
         cxxopts::value<std::string>()->default_value("2"))(
         "sheet", "Frames on the contact sheet (1..64)",
-        cxxopts::value<std::string>()->default_value("16"));
+        cxxopts::value<std::string>()->default_value("16"))(
+        "video",
+        "Also write the window as a video: FILE.png is an animated PNG; .mp4, .webm, .gif... "
+        "need ffmpeg",
+        cxxopts::value<std::string>());
     options.parse_positional({"recording"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
@@ -101,6 +105,15 @@ int runRender(int argc, char** argv) {
     o.sheet_frames = static_cast<int>(flagWhole(args, "sheet", 1, kMaxSheet, "frames"));
     o.trail = flagNumber(args, "trail", {0.0, kMaxTrail, "s"});
     o.progress = isatty(STDERR_FILENO) != 0;  // quiet in CI
+    if (args.count("video")) {
+      o.video = args["video"].as<std::string>();
+      if (o.video.empty()) throw UsageError("--video needs a file name");
+      if (videoNeedsFfmpeg(o.video) && !ffmpegInstalled()) {
+        throw UsageError("--video " + o.video +
+                         ": ffmpeg is not installed (apt-get install ffmpeg); a path ending in "
+                         ".png gives an animated PNG without it");
+      }
+    }
 
     const std::string path = args["recording"].as<std::string>();
     checkInputFile(path, kMaxRecordingBytes);               // a regular file below the cap
@@ -121,6 +134,7 @@ int runRender(int argc, char** argv) {
         "wrote %zu frames (t %.3f..%.3f s, every %d tick%s, %dx%d) to %s; contact sheet %s\n",
         w.frames.size(), w.times.front(), w.times.back(), o.every, o.every == 1 ? "" : "s",
         o.frame.width, o.frame.height, out.c_str(), w.contact_sheet.c_str());
+    if (!o.video.empty()) std::printf("video %s\n", o.video.c_str());
     return kExitOk;
   });
 }
