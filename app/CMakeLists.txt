@@ -1,3 +1,5 @@
+add_subdirectory(net)  # vsss_net: the league's protocols over UDP (docs/NETWORK.md)
+
 # vsss_app: the wiring layer (policy registry, scenario runner, tournament); vsss: the CLI.
 vsss_library(vsss_app
   SOURCES
@@ -28,6 +30,8 @@ add_executable(vsss
   src/cmd_replay.cpp
   src/cmd_scenario.cpp
   src/cmd_sim.cpp
-  src/cmd_tournament.cpp)
-target_link_libraries(vsss PRIVATE vsss_app)
+  src/cmd_tournament.cpp
+  src/cmd_serve.cpp
+  src/cmd_play.cpp)
+target_link_libraries(vsss PRIVATE vsss_app vsss_net)
 vsss_target_defaults(vsss)

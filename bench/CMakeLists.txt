@@ -18,3 +18,7 @@ vsss_target_defaults(bench_render)
 add_executable(bench_tournament bench_tournament.cpp)
 target_link_libraries(bench_tournament PRIVATE vsss_app)
 vsss_target_defaults(bench_tournament)
+
+add_executable(bench_net bench_net.cpp)
+target_link_libraries(bench_net PRIVATE vsss_net vsss_app Threads::Threads)
+vsss_target_defaults(bench_net)

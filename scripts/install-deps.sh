@@ -8,6 +8,7 @@ packages=(
   libbox2d-dev libeigen3-dev catch2 libcxxopts-dev
   libtinyxml2-dev libyaml-cpp-dev nlohmann-json3-dev libboost-math-dev
   libosmesa6-dev libstb-dev
+  libprotobuf-dev protobuf-compiler python3-protobuf
 )
 
 missing=()

@@ -22,6 +22,7 @@ add_subdirectory(render)
 add_subdirectory(scenario)
 add_subdirectory(bt)
 add_subdirectory(app)
+add_subdirectory(net)
 
 # Every scenario file is its own test, labelled by its folder. A failure writes its report under
 # the build tree (the path is printed).

@@ -12,5 +12,7 @@ int runReplay(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runTournament(int argc, char** argv);
 int runMerge(int argc, char** argv);
+int runServe(int argc, char** argv);
+int runPlay(int argc, char** argv);
 
 }  // namespace vsss::app

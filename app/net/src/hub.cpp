@@ -1,0 +1,436 @@
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "vsss/net/server.h"
+#include "vsss/sim/team_frame.h"
+
+namespace vsss::net {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+bool finite(double v) {
+  return std::isfinite(v);
+}
+
+const char* name(sim::Team t) {
+  return t == sim::Team::Blue ? "blue" : "yellow";
+}
+
+constexpr double kRadPerDeg = sim::kPi / 180.0;
+
+}  // namespace
+
+Hub::Hub(const ServeOptions& options, std::array<bool, sim::kTeams> remote,
+         const sim::FieldModel& field, std::ostream& log)
+    : options_(options),
+      field_(field),
+      log_(log),
+      commands_(UdpSocket::listen(options.commands, "--commands")),
+      placements_(UdpSocket::listen(options.placements, "--placements")),
+      out_(UdpSocket::sender(options.reach.other_hosts || options.reach.multicast)) {
+  for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
+    links_[index(t)].remote = remote[index(t)];
+    if (!remote[index(t)]) continue;
+    const std::string team = name(t);
+    checkReach(options.vision[index(t)], options.reach, "--" + team + "-vision");
+    checkReach(options.referee[index(t)], options.reach, "--" + team + "-referee");
+  }
+  for (const Endpoint& e : options.spectators) checkReach(e, options.reach, "--vision");
+  if (remote[0] && remote[1]) {
+    // Two programs on one machine cannot both listen on one unicast port.
+    if (options.vision[0] == options.vision[1] && !options.vision[0].multicast()) {
+      throw std::invalid_argument("--blue-vision and --yellow-vision are both " +
+                                  options.vision[0].str() +
+                                  ": give each remote team its own port");
+    }
+    if (options.referee[0] == options.referee[1] && !options.referee[0].multicast()) {
+      throw std::invalid_argument("--blue-referee and --yellow-referee are both " +
+                                  options.referee[0].str() +
+                                  ": give each remote team its own port");
+    }
+  }
+}
+
+sim::Team Hub::leftTeam() const {
+  return match_ ? match_->world().state().left_team : options_.first_left;
+}
+
+void Hub::send(const Endpoint& to, const std::string& bytes) {
+  out_.sendTo(to, bytes);
+}
+
+void Hub::note(const std::string& text) {
+  if (logged_ < options_.log_limit) {
+    log_ << "vsss serve: " << text << "\n";
+  } else if (logged_ == options_.log_limit) {
+    log_ << "vsss serve: further drops and timeouts are counted, not printed\n";
+  }
+  ++logged_;
+}
+
+void Hub::drop(const std::string& what, std::int64_t& counter) {
+  ++counter;
+  note("dropped " + what);
+}
+
+bool Hub::waitForTeams() {
+  const auto start = Clock::now();
+  for (;;) {
+    bool all = true;
+    for (const Link& l : links_) all = all && (!l.remote || l.heard);
+    if (all) return true;
+    const double left = options_.connect_timeout - since(start);
+    if (left <= 0) break;
+    pump(std::min(left, 0.1));
+  }
+  for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
+    if (links_[index(t)].remote && !links_[index(t)].heard) {
+      log_ << "vsss serve: nothing heard from the " << name(t) << " team in "
+           << options_.connect_timeout << " s; starting anyway\n";
+    }
+  }
+  return false;
+}
+
+void Hub::pump(double timeout_s) {
+  const auto ready = waitReadable({&commands_, &placements_}, timeout_s);
+  if (ready.empty()) return;
+  Endpoint from;
+  while (auto d = commands_.receive(&from)) takePacket(*d, from);
+  while (auto d = placements_.receive(&from)) takePlacement(*d, from);
+}
+
+void Hub::takePacket(const std::string& bytes, const Endpoint& from) {
+  ++counters_.datagrams;
+  const auto packet = decodePacket(bytes);
+  if (!packet) {
+    drop("a datagram on " + options_.commands.str() + " from " + from.str() + " that is not a " +
+             "FIRASim Packet (" + std::to_string(bytes.size()) + " bytes)",
+         counters_.malformed);
+    return;
+  }
+  std::array<std::vector<WireCommand>, sim::kTeams> valid;
+  for (const WireCommand& c : packet->commands) {
+    const std::string who = std::string(name(c.team)) + " robot " + std::to_string(c.id);
+    if (c.id >= sim::kRobotsPerTeam) {
+      drop("a command for " + who + ": robot ids are 0-2", counters_.unknown_robot);
+    } else if (!links_[index(c.team)].remote) {
+      drop("a command for " + who + ": the " + name(c.team) + " team is not remote",
+           counters_.wrong_team);
+    } else if (!finite(c.left) || !finite(c.right) || std::fabs(c.left) > kMaxWheelCommand ||
+               std::fabs(c.right) > kMaxWheelCommand) {
+      drop("a command for " + who + ": wheel speeds " + std::to_string(c.left) + ", " +
+               std::to_string(c.right) + " rad/s are not finite numbers within +-" +
+               std::to_string(static_cast<int>(kMaxWheelCommand)),
+           counters_.bad_wheel_speed);
+    } else {
+      valid[index(c.team)].push_back(c);
+    }
+  }
+  for (int t = 0; t < sim::kTeams; ++t) {
+    if (valid[t].empty()) continue;
+    Link& l = links_[t];
+    l.heard = true;
+    if (packet->tag && packet->tag->hello) continue;  // before the game: nothing to apply
+    if (packet->tag && l.last_answer_tick >= 0 && packet->tag->answers_tick <= l.last_answer_tick) {
+      if (packet->tag->answers_tick < l.last_answer_tick) ++counters_.team[t].stale_packets;
+      continue;  // a duplicate, or overtaken by a newer answer
+    }
+    for (const WireCommand& c : valid[t]) l.in_force[c.id] = {c.left, c.right};
+    ++counters_.team[t].command_packets;
+    l.last_heard = now_;
+    l.stopped = false;
+    if (packet->tag) l.last_answer_tick = packet->tag->answers_tick;
+    if (l.waiting_tick >= 0 && (!packet->tag || packet->tag->answers_tick == l.waiting_tick)) {
+      l.answered = true;
+    }
+  }
+  if (packet->replace) replacements_.push_back(*packet->replace);
+}
+
+void Hub::takePlacement(const std::string& bytes, const Endpoint& from) {
+  ++counters_.datagrams;
+  const auto p = decodePlacement(bytes);
+  if (!p) {
+    drop("a datagram on " + options_.placements.str() + " from " + from.str() +
+             " that is not a VSSRef_Placement (" + std::to_string(bytes.size()) + " bytes)",
+         counters_.malformed);
+    return;
+  }
+  if (!p->team_known || !links_[index(p->team)].remote) {
+    drop("a placement from " + from.str() + " for " +
+             (p->team_known ? std::string("the ") + name(p->team) + " team, which is not remote"
+                            : std::string("teamColor NONE")),
+         counters_.wrong_team);
+    return;
+  }
+  Link& l = links_[index(p->team)];
+  l.heard = true;
+  if (!l.awaiting_placement || (p->answers_index && *p->answers_index != l.placement_index)) {
+    ++counters_.team[index(p->team)].late_placements;
+    return;
+  }
+  l.placement_reply = *p;
+}
+
+void Hub::onReferee(sim::Team t, const sim::RefereeView& view, const sim::Observation& obs) {
+  now_ = obs.time;
+  const sim::Team left = leftTeam();
+  links_[index(t)].queue.push_back(
+      {commandOf(view, t, left), seenFromObservation(obs, t, left, &counters_.inexact_headings)});
+}
+
+void Hub::flushReferee(sim::Team t, const std::optional<PlacementRequest>& request,
+                       bool game_over) {
+  Link& l = links_[index(t)];
+  if (l.queue.empty()) {
+    if (!(request || game_over) || !l.last_sent) return;
+    l.queue.push_back(*l.last_sent);  // the request rides on a copy of the last command
+  }
+  for (std::size_t i = 0; i < l.queue.size(); ++i) {
+    const bool last = i + 1 == l.queue.size();
+    RefereeMessage m{l.queue[i].command, RefereeTag{}};
+    m.tag->index = l.referee_sent++;
+    m.tag->team = t;
+    m.tag->seen = l.queue[i].seen;
+    if (last && request) {
+      m.tag->placement = request;
+      l.placement_index = m.tag->index;
+    }
+    m.tag->game_over = last && game_over;
+    const std::string bytes = encodeReferee(m, field_);
+    send(options_.referee[index(t)], bytes);
+    l.unacked.push_back(bytes);
+  }
+  l.last_sent = l.queue.back();
+  l.queue.clear();
+}
+
+void Hub::resend(sim::Team t, bool with_vision) {
+  Link& l = links_[index(t)];
+  for (const std::string& d : l.unacked) send(options_.referee[index(t)], d);
+  if (with_vision && !l.last_vision.empty()) send(options_.vision[index(t)], l.last_vision);
+  ++counters_.team[index(t)].resends;
+}
+
+std::optional<sim::TeamPlacement> Hub::placement(sim::Team t, const sim::RestartView& restart,
+                                                 const sim::Observation& obs) {
+  now_ = obs.time;
+  Link& l = links_[index(t)];
+  const sim::Team left = leftTeam();
+  const sim::TeamFrame frame(t, left);
+  PlacementRequest request{seenFromObservation(obs, t, left, &counters_.inexact_headings),
+                           restart.foul, restart.ours, frame.point(restart.ball)};
+  pump(0);  // anything already waiting is not the answer to this request
+  l.awaiting_placement = true;
+  l.placement_reply.reset();
+  flushReferee(t, request, false);
+
+  const auto start = Clock::now();
+  double next_resend = options_.resend_interval;
+  while (!l.placement_reply) {
+    const double waited = since(start);
+    if (waited >= options_.placement_timeout) break;
+    if (waited >= next_resend) {
+      resend(t, false);
+      next_resend += options_.resend_interval;
+    }
+    pump(std::min(options_.placement_timeout, next_resend) - waited);
+  }
+  l.awaiting_placement = false;
+  if (!l.placement_reply) {
+    ++counters_.team[index(t)].placement_timeouts;
+    note(std::string("no placement from the ") + name(t) + " team within " +
+         std::to_string(options_.placement_timeout) + " s: it gets the referee's default");
+    return std::nullopt;
+  }
+  ++counters_.team[index(t)].placements_received;
+  return ownPlacement(t, *l.placement_reply, restart);
+}
+
+std::optional<sim::TeamPlacement> Hub::ownPlacement(sim::Team t, const WirePlacement& p,
+                                                    const sim::RestartView& restart) {
+  if (p.robots.empty()) return std::nullopt;  // the team asks for the referee's default
+  const sim::TeamFrame frame(t, leftTeam());
+  sim::TeamPlacement own = sim::defaultPlacement(restart, field_);  // for robots not named
+  std::array<bool, sim::kRobotsPerTeam> named{};
+  for (const WirePlacedRobot& r : p.robots) {
+    const bool values = finite(r.position.x) && finite(r.position.y) && finite(r.degrees) &&
+                        (!r.radians || finite(*r.radians));
+    if (r.id >= sim::kRobotsPerTeam || named[r.id] || !values) {
+      drop(std::string("a placement from the ") + name(t) + " team: robot " +
+               std::to_string(r.id) + " is unknown, named twice or not finite",
+           counters_.bad_placement);
+      return std::nullopt;
+    }
+    named[r.id] = true;
+    double world = sim::wrapAngle(r.degrees * kRadPerDeg);
+    // The tag's unrounded radians, when they say the same as the degrees.
+    if (r.radians && std::fabs(sim::wrapAngle(*r.radians - world)) < 1e-6) world = *r.radians;
+    const auto h = headingPreimage(frame, world);
+    own[r.id] = {frame.point(r.position), h ? *h : frame.heading(world)};
+  }
+  return own;
+}
+
+sim::TeamCommands Hub::frame(sim::Team t, const sim::Observation& obs) {
+  now_ = obs.time;
+  Link& l = links_[index(t)];
+  TeamLinkCounters& c = counters_.team[index(t)];
+  const sim::Team left = leftTeam();
+  flushReferee(t, std::nullopt, false);
+  pump(0);  // late and stale datagrams first: they are not this frame's answer
+
+  const Seen seen = seenFromObservation(obs, t, left, &counters_.inexact_headings);
+  l.last_vision = encodeVision(seen.frame, field_, VisionTag{obs.tick, left, l.referee_sent, t});
+  send(options_.vision[index(t)], l.last_vision);
+  ++c.frames_sent;
+
+  if (!options_.realtime && !l.stopped) {
+    l.waiting_tick = obs.tick;
+    l.answered = false;
+    const auto start = Clock::now();
+    double next_resend = options_.resend_interval;
+    while (!l.answered) {
+      const double waited = since(start);
+      if (waited >= options_.frame_timeout) break;
+      if (waited >= next_resend) {
+        resend(t, true);
+        next_resend += options_.resend_interval;
+      }
+      pump(std::min(options_.frame_timeout, next_resend) - waited);
+    }
+    l.waiting_tick = -1;
+    if (!l.answered) {
+      ++c.frame_timeouts;
+      note(std::string("no commands from the ") + name(t) + " team for tick " +
+           std::to_string(obs.tick) + " within " + std::to_string(options_.frame_timeout) +
+           " s: its last commands stay in force");
+    } else {
+      l.unacked.clear();
+    }
+  } else {
+    pump(0);
+    l.unacked.clear();
+  }
+
+  if (options_.command_timeout && obs.time - l.last_heard > *options_.command_timeout + 1e-9) {
+    if (!l.stopped) {
+      log_ << "vsss serve: the " << name(t) << " team has sent no commands for "
+           << *options_.command_timeout << " s: its robots stop\n";
+    }
+    l.stopped = true;
+    ++c.stopped_ticks;
+    return {};
+  }
+  return l.in_force;
+}
+
+void Hub::applyReplacement(sim::Match& match, const WireReplacement& r) {
+  const bool allowed = options_.replacement_free || match.referee().phase() == sim::Phase::Halted;
+  if (!allowed) {
+    drop("a replacement: the automatic referee places the bodies (placements go to " +
+             options_.placements.str() + "); run with --referee none to move them",
+         counters_.replacements_refused);
+    return;
+  }
+  sim::Placement p;
+  if (r.ball) {
+    const sim::BallState& b = *r.ball;
+    if (!finite(b.position.x) || !finite(b.position.y) || !finite(b.velocity.x) ||
+        !finite(b.velocity.y)) {
+      drop("a replacement: the ball's values are not finite", counters_.replacements_invalid);
+      return;
+    }
+    p.ball = b;
+  }
+  for (const WireRobotReplacement& x : r.robots) {
+    if (x.id >= sim::kRobotsPerTeam || !finite(x.pose.position.x) ||
+        !finite(x.pose.position.y) || !finite(x.pose.heading)) {
+      drop("a replacement: robot " + std::to_string(x.id) + " is unknown or not finite",
+           counters_.replacements_invalid);
+      return;
+    }
+    p.robot(x.team, static_cast<int>(x.id)) =
+        sim::Pose{x.pose.position, sim::wrapAngle(x.pose.heading)};
+  }
+  if (const auto why = match.world().checkPlacement(p)) {
+    drop("a replacement: " + *why, counters_.replacements_invalid);
+    return;
+  }
+  match.world().place(p);
+  for (const WireRobotReplacement& x : r.robots) {
+    match.world().setRobotEnabled(x.team, static_cast<int>(x.id), x.turn_on);
+  }
+  ++counters_.replacements_applied;
+}
+
+void Hub::beforeStep(sim::Match& match) {
+  pump(0);
+  for (const WireReplacement& r : replacements_) applyReplacement(match, r);
+  replacements_.clear();
+  if (options_.spectators.empty()) return;
+  const std::string bytes = encodeVision(
+      frameOf(match.world().state(), match.referee().score(), match.config().sim.dt), field_,
+      std::nullopt);
+  for (const Endpoint& e : options_.spectators) send(e, bytes);
+}
+
+void Hub::finish() {
+  for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
+    if (!links_[index(t)].remote) continue;
+    links_[index(t)].unacked.clear();
+    flushReferee(t, std::nullopt, true);
+  }
+  // Twice more, in case one was lost: clients leave on the first they get.
+  for (int k = 0; k < 2; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
+      if (links_[index(t)].remote) resend(t, false);
+    }
+  }
+}
+
+ServeRun serveMatch(sim::Match& match, Hub& hub) {
+  hub.attach(&match);
+  ServeRun run;
+  const double dt = match.config().sim.dt;
+  const auto begin = Clock::now();
+  auto origin = begin;  // wall time of frame 0 (moved on after a long stall)
+  const auto frameTime = [&](std::int64_t k) {
+    return origin + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(static_cast<double>(k) * dt));
+  };
+  while (!match.finished()) {
+    if (hub.options().realtime) {
+      const auto due = frameTime(run.frames);
+      const auto now = Clock::now();
+      if (now < due) {
+        std::this_thread::sleep_until(due);
+      } else if (now - due > std::chrono::duration<double>(dt)) {
+        ++run.late_frames;
+        // Far behind (a long wait for a placement): start the count again from now rather
+        // than sending a burst of frames.
+        if (now - due > std::chrono::milliseconds(250)) {
+          origin += std::chrono::duration_cast<Clock::duration>(now - due);
+        }
+      }
+    }
+    hub.beforeStep(match);
+    match.step();
+    ++run.frames;
+  }
+  hub.finish();
+  run.wall_s = since(begin);
+  run.result = match.result();
+  return run;
+}
+
+}  // namespace vsss::net
