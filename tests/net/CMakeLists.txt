@@ -9,7 +9,7 @@ add_test(NAME "net: a lockstep loopback game equals the in-process game"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/loopback_game.sh $<TARGET_FILE:vsss> 3
                  --duration 20)
 add_test(NAME "net: a lockstep loopback game equals the in-process game with latency and noise"
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/loopback_game.sh $<TARGET_FILE:vsss> 8
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/loopback_game.sh $<TARGET_FILE:vsss> 10
                  --duration 20 --latency 3 --vision-noise 0.005 --heading-noise 0.03)
 set_tests_properties(
   "net: a lockstep loopback game equals the in-process game"

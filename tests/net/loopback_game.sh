@@ -8,7 +8,9 @@ vsss=$1
 seed=$2
 shift 2
 here=$(cd "$(dirname "$0")" && pwd)
-read -r cmd place vision referee < <(python3 "$here/free_ports.py" 4)
+py=python3
+[ -x /usr/bin/python3 ] && py=/usr/bin/python3  # a pyenv shim on PATH costs seconds
+read -r cmd place vision referee < <("$py" "$here/free_ports.py" 4)
 tmp=$(mktemp -d)
 server=""
 cleanup() {

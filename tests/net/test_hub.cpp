@@ -169,7 +169,7 @@ SilentRun runSilentClient(std::optional<double> command_timeout, int answered, i
 
 }  // namespace
 
-TEST_CASE("serve: a silent team's last command stays in force; --command-timeout stops it") {
+TEST_CASE("serve: a silent team's last command stays in force, and --command-timeout stops it") {
   const SilentRun kept = runSilentClient(std::nullopt, 20, 90);
   CHECK(kept.wheel_left > 25.0);  // 30 rad/s commanded 70 ticks ago, still driving
   CHECK(kept.counters.team[0].frame_timeouts == 70);

@@ -68,7 +68,9 @@ TEST_CASE("wire: a noisy, late observation crosses the world frame and protobuf 
   CHECK(checked > 200);
 }
 
-TEST_CASE("wire: every heading has a world-frame value that turns back into it exactly") {
+// An own-frame heading is the half turn of a world heading; the world frame must carry a value
+// that turns into it again bit for bit (the turn itself rounds, so it is not its own inverse).
+TEST_CASE("wire: every turned heading has a world-frame value that turns back into it exactly") {
   const sim::TeamFrame turned(sim::Team::Yellow, sim::Team::Blue);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-sim::kPi, sim::kPi);
@@ -77,11 +79,15 @@ TEST_CASE("wire: every heading has a world-frame value that turns back into it e
   for (int i = 0; i < 200000; ++i) headings.push_back(u(rng));
   for (int e = 1; e < 60; ++e) headings.push_back(std::ldexp(u(rng), -e));
   int missing = 0;
-  for (double h : headings) {
-    const auto w = net::headingPreimage(turned, h);
-    if (!w || !sameBits(turned.heading(*w), h)) ++missing;
+  int not_own_inverse = 0;
+  for (double world : headings) {
+    const double own = turned.heading(world);
+    if (!sameBits(turned.heading(own), world)) ++not_own_inverse;
+    const auto w = net::headingPreimage(turned, own);
+    if (!w || !sameBits(turned.heading(*w), own)) ++missing;
   }
   CHECK(missing == 0);
+  CHECK(not_own_inverse > 1000);  // why the search is needed at all
 }
 
 TEST_CASE("wire: a referee command with its lockstep tag comes back whole") {
