@@ -1,13 +1,15 @@
 // bench_net: lockstep frames per second of vsss serve over loopback (127.0.0.1) with one and
 // with two remote teams (vsss play's client in threads of this process), next to the same game
 // in-process, in one run; and whether the three games end in the same state.
-// Usage: bench_net [seconds of play per game, default 60]
+// Usage: bench_net [seconds of play per game, default 60] [rounds, default 3]
+#include <algorithm>
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "vsss/app/policies.h"
 #include "vsss/net/client.h"
@@ -87,27 +89,38 @@ Run served(double play, bool blue_remote, bool yellow_remote) {
           c.team[0].frame_timeouts + c.team[1].frame_timeouts};
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const double play = argc > 1 ? std::atof(argv[1]) : 60.0;
-  std::printf("bt (blue) vs fsm (yellow), seed 1, %.0f s of play, lockstep over 127.0.0.1\n",
-              play);
-  // Interleaved, twice, so that a change of machine load shows as a spread.
-  for (int round = 0; round < 2; ++round) {
+  const int rounds = argc > 2 ? std::atoi(argv[2]) : 3;
+  std::printf("bt (blue) vs fsm (yellow), seed 1, %.0f s of play, lockstep over 127.0.0.1\n", play);
+  // Interleaved rounds, so that a change of machine load shows as a spread, not a bias.
+  std::vector<double> a_fps, b_fps, c_fps;
+  bool same = true;
+  std::int64_t timeouts = 0;
+  for (int round = 0; round < rounds; ++round) {
     const Run a = inProcess(play);
     const Run b = served(play, true, false);
     const Run c = served(play, true, true);
-    std::printf("  in-process         : %8.0f frames/s (%" PRId64 " frames), hash %016" PRIx64 "\n",
-                a.frames_per_s, a.frames, a.hash);
-    std::printf("  one remote team    : %8.0f frames/s (%" PRId64 " frames), hash %016" PRIx64
-                "%s, %" PRId64 " timeouts\n",
-                b.frames_per_s, b.frames, b.hash, b.hash == a.hash ? " (same)" : " (DIFFERS)",
-                b.timeouts);
-    std::printf("  two remote teams   : %8.0f frames/s (%" PRId64 " frames), hash %016" PRIx64
-                "%s, %" PRId64 " timeouts\n",
-                c.frames_per_s, c.frames, c.hash, c.hash == a.hash ? " (same)" : " (DIFFERS)",
-                c.timeouts);
+    a_fps.push_back(a.frames_per_s);
+    b_fps.push_back(b.frames_per_s);
+    c_fps.push_back(c.frames_per_s);
+    same = same && a.hash == b.hash && a.hash == c.hash;
+    timeouts += b.timeouts + c.timeouts;
+    std::printf(
+        "  round %d: in-process %6.0f, one remote team %6.0f, two remote teams %6.0f "
+        "frames/s (%" PRId64 " frames, hash %016" PRIx64 ")\n",
+        round + 1, a.frames_per_s, b.frames_per_s, c.frames_per_s, a.frames, a.hash);
   }
-  return 0;
+  std::printf("median frames/s: in-process %.0f, one remote team %.0f, two remote teams %.0f\n",
+              median(a_fps), median(b_fps), median(c_fps));
+  std::printf("final states %s; %" PRId64 " lockstep timeouts\n",
+              same ? "identical in every run" : "DIFFER", timeouts);
+  return same ? 0 : 1;
 }

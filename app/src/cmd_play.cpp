@@ -21,8 +21,8 @@ int runPlay(int argc, char** argv) {
         cxxopts::value<std::string>()->default_value("127.0.0.1:10002"))(
         "referee", "Listen for VSSRef_Command here",
         cxxopts::value<std::string>()->default_value("127.0.0.1:10003"))(
-        "commands", "Send Packet here", cxxopts::value<std::string>()->default_value(
-                                            "127.0.0.1:20011"))(
+        "commands", "Send Packet here",
+        cxxopts::value<std::string>()->default_value("127.0.0.1:20011"))(
         "placements", "Send VSSRef_Placement here",
         cxxopts::value<std::string>()->default_value("127.0.0.1:10004"))(
         "side",
@@ -30,8 +30,8 @@ int runPlay(int argc, char** argv) {
         "the first half), left (-x) or right (+x)",
         cxxopts::value<std::string>()->default_value("auto"))(
         "idle-exit", "Leave after this many s without a datagram (0: never)",
-        cxxopts::value<double>()->default_value("0"))(
-        "multicast", "Allow multicast groups")("other-hosts", "Allow addresses outside 127.0.0.0/8");
+        cxxopts::value<double>()->default_value("0"))("multicast", "Allow multicast groups")(
+        "other-hosts", "Allow addresses outside 127.0.0.0/8");
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("team") || !args.count("policy")) {

@@ -24,14 +24,15 @@ void printNetSummary(const net::NetCounters& c, const net::ServeRun& run, bool r
     if (!remote[index(t)]) continue;
     const net::TeamLinkCounters& l = c.team[index(t)];
     std::printf("  %s: %" PRId64 " command packets, %" PRId64 " frame timeouts, %" PRId64
-                " placements (%" PRId64 " timed out, %" PRId64 " late), %" PRId64
-                " stale, %" PRId64 " resends, %" PRId64 " ticks stopped by --command-timeout\n",
+                " placements (%" PRId64 " timed out, %" PRId64 " late), %" PRId64 " stale, %" PRId64
+                " resends, %" PRId64 " ticks stopped by --command-timeout\n",
                 std::string(sim::toString(t)).c_str(), l.command_packets, l.frame_timeouts,
                 l.placements_received, l.placement_timeouts, l.late_placements, l.stale_packets,
                 l.resends, l.stopped_ticks);
   }
   std::printf("  dropped: %" PRId64 " malformed, %" PRId64 " wrong team, %" PRId64
-              " unknown robot, %" PRId64 " bad wheel speed, %" PRId64 " bad placement; "
+              " unknown robot, %" PRId64 " bad wheel speed, %" PRId64
+              " bad placement; "
               "replacements %" PRId64 " applied, %" PRId64 " refused, %" PRId64
               " invalid; %d inexact headings\n",
               c.malformed, c.wrong_team, c.unknown_robot, c.bad_wheel_speed, c.bad_placement,
@@ -67,11 +68,11 @@ int runServe(int argc, char** argv) {
         "placement-timeout", "s of wall time to wait for a team's placement",
         cxxopts::value<double>()->default_value("1"))(
         "command-timeout", "s of simulated time without commands after which a team's robots stop",
-        cxxopts::value<double>())(
-        "connect-timeout", "s to wait for the remote teams before the game",
-        cxxopts::value<double>()->default_value("10"))(
-        "commands", "Listen for Packet here", cxxopts::value<std::string>()->default_value(
-                                                  "127.0.0.1:20011"))(
+        cxxopts::value<double>())("connect-timeout",
+                                  "s to wait for the remote teams before the game",
+                                  cxxopts::value<double>()->default_value("10"))(
+        "commands", "Listen for Packet here",
+        cxxopts::value<std::string>()->default_value("127.0.0.1:20011"))(
         "placements", "Listen for VSSRef_Placement here",
         cxxopts::value<std::string>()->default_value("127.0.0.1:10004"))(
         "blue-vision", "Blue's vision destination",
@@ -106,7 +107,8 @@ int runServe(int argc, char** argv) {
       throw UsageError("--lockstep and --realtime exclude each other");
     }
     for (const char* flag : {"frame-timeout", "placement-timeout", "connect-timeout"}) {
-      if (!(args[flag].as<double>() > 0)) throw UsageError(std::string("--") + flag + " must be > 0");
+      if (!(args[flag].as<double>() > 0))
+        throw UsageError(std::string("--") + flag + " must be > 0");
     }
 
     net::ServeOptions net;
@@ -155,12 +157,15 @@ int runServe(int argc, char** argv) {
     if (!remote[1]) policies[1] = makePolicy(yellow);
     net::Hub hub(net, remote, config.field, std::cerr);
     for (int t = 0; t < sim::kTeams; ++t) {
-      if (remote[t]) policies[t] = std::make_unique<net::RemoteTeam>(hub, static_cast<sim::Team>(t));
+      if (remote[t])
+        policies[t] = std::make_unique<net::RemoteTeam>(hub, static_cast<sim::Team>(t));
     }
     if (remote[0] || remote[1]) {
       std::fprintf(stderr, "vsss serve: commands on %s, placements on %s; waiting for %s\n",
                    net.commands.str().c_str(), net.placements.str().c_str(),
-                   remote[0] && remote[1] ? "both teams" : remote[0] ? "blue" : "yellow");
+                   remote[0] && remote[1] ? "both teams"
+                   : remote[0]            ? "blue"
+                                          : "yellow");
       hub.waitForTeams();
     }
     sim::Match match(config, std::move(policies[0]), std::move(policies[1]));

@@ -24,7 +24,8 @@ constexpr Subcommand kSubcommands[] = {
     {"replay", "rerun a scenario and render the frames of a time window", vsss::app::runReplay},
     {"render", "draw frames of a recording as PNG files and a contact sheet", vsss::app::runRender},
     {"bt", "validate and run behavior trees (BehaviorTree.CPP v4 XML)", vsss::app::runBt},
-    {"serve", "serve a game over the league's protocols (FIRASim, VSSReferee)", vsss::app::runServe},
+    {"serve", "serve a game over the league's protocols (FIRASim, VSSReferee)",
+     vsss::app::runServe},
     {"play", "play one team as a FIRASim/VSSReferee client", vsss::app::runPlay},
 };
 

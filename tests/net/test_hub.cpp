@@ -69,25 +69,26 @@ std::string packetWith(std::uint32_t id, sim::Team team, double left, double rig
 
 }  // namespace
 
-TEST_CASE("serve: malformed datagrams are counted and dropped with a log line, and change nothing") {
+TEST_CASE(
+    "serve: malformed datagrams are counted and dropped with a log line, and change nothing") {
   const Served clean = serveShortGame([](const net::Hub&) {});
   const Served dirty = serveShortGame([](const net::Hub& hub) {
     const net::UdpSocket s = net::UdpSocket::sender();
     const net::Endpoint cmd = hub.commandsEndpoint();
     const net::Endpoint place = hub.placementsEndpoint();
     const std::string good = packetWith(0, sim::Team::Blue, 1.0, 1.0);
-    s.sendTo(cmd, std::string("\xff\xff\xff\xff garbage", 12));                     // garbage
-    s.sendTo(cmd, good.substr(0, good.size() - 3));                                  // truncated
-    s.sendTo(cmd, packetWith(0, sim::Team::Yellow, 5.0, 5.0));                       // wrong team
-    s.sendTo(cmd, packetWith(7, sim::Team::Blue, 5.0, 5.0));                         // no robot 7
-    s.sendTo(cmd, packetWith(1, sim::Team::Blue, std::nan(""), 1.0));                // NaN
-    s.sendTo(cmd, packetWith(2, sim::Team::Blue, 1e9, 1.0));                         // huge
-    s.sendTo(cmd, packetWith(2, sim::Team::Blue, 1.0, -INFINITY));                   // infinite
+    s.sendTo(cmd, std::string("\xff\xff\xff\xff garbage", 12));        // garbage
+    s.sendTo(cmd, good.substr(0, good.size() - 3));                    // truncated
+    s.sendTo(cmd, packetWith(0, sim::Team::Yellow, 5.0, 5.0));         // wrong team
+    s.sendTo(cmd, packetWith(7, sim::Team::Blue, 5.0, 5.0));           // no robot 7
+    s.sendTo(cmd, packetWith(1, sim::Team::Blue, std::nan(""), 1.0));  // NaN
+    s.sendTo(cmd, packetWith(2, sim::Team::Blue, 1e9, 1.0));           // huge
+    s.sendTo(cmd, packetWith(2, sim::Team::Blue, 1.0, -INFINITY));     // infinite
     net::WirePacket replace;  // the automatic referee does not allow it
     replace.replace = net::WireReplacement{sim::BallState{{0.3, 0.3}, {0, 0}}, {}};
     s.sendTo(cmd, net::encodePacket(replace));
-    s.sendTo(place, std::string("\x0a\x05\x08", 3));                                 // truncated
-    net::WirePlacement yellow;  // yellow plays in-process
+    s.sendTo(place, std::string("\x0a\x05\x08", 3));  // truncated
+    net::WirePlacement yellow;                        // yellow plays in-process
     yellow.team = sim::Team::Yellow;
     s.sendTo(place, net::encodePlacement(yellow));
   });
@@ -104,7 +105,8 @@ TEST_CASE("serve: malformed datagrams are counted and dropped with a log line, a
   CHECK(c.replacements_refused == 1);
   CHECK(c.team[0].frame_timeouts == 0);
   CHECK(clean.counters.malformed + clean.counters.wrong_team + clean.counters.bad_wheel_speed == 0);
-  CHECK(dirty.log.find("dropped a command for blue robot 7: robot ids are 0-2") != std::string::npos);
+  CHECK(dirty.log.find("dropped a command for blue robot 7: robot ids are 0-2") !=
+        std::string::npos);
   CHECK(dirty.log.find("not a FIRASim Packet") != std::string::npos);
   CHECK(dirty.log.find("the yellow team is not remote") != std::string::npos);
   CHECK(dirty.log.find("not a VSSRef_Placement") != std::string::npos);
@@ -205,8 +207,8 @@ TEST_CASE("serve: with --referee none a replacement moves bodies unless they wou
   s.sendTo(hub.commandsEndpoint(), net::encodePacket(ball));
   net::WirePacket overlap;  // blue robot 0 onto blue robot 1
   const sim::Vec2 on = match.world().state().robot(sim::Team::Blue, 1).pose.position;
-  overlap.replace = net::WireReplacement{
-      std::nullopt, {{0, sim::Team::Blue, sim::Pose{on, 0.0}, true}}};
+  overlap.replace =
+      net::WireReplacement{std::nullopt, {{0, sim::Team::Blue, sim::Pose{on, 0.0}, true}}};
   s.sendTo(hub.commandsEndpoint(), net::encodePacket(overlap));
   net::WirePacket nan;
   nan.replace = net::WireReplacement{sim::BallState{{std::nan(""), 0.0}, {0, 0}}, {}};

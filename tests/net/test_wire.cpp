@@ -40,8 +40,8 @@ TEST_CASE("wire: a noisy, late observation crosses the world frame and protobuf 
       int inexact = 0;
       const net::Seen seen = net::seenFromObservation(obs, team, left, &inexact);
       REQUIRE(inexact == 0);
-      const std::string bytes = net::encodeVision(seen.frame, config.field,
-                                                  net::VisionTag{obs.tick, left, 4, team});
+      const std::string bytes =
+          net::encodeVision(seen.frame, config.field, net::VisionTag{obs.tick, left, 4, team});
       const auto v = net::decodeVision(bytes);
       REQUIRE(v);
       REQUIRE(v->tag);
@@ -74,8 +74,9 @@ TEST_CASE("wire: every turned heading has a world-frame value that turns back in
   const sim::TeamFrame turned(sim::Team::Yellow, sim::Team::Blue);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-sim::kPi, sim::kPi);
-  std::vector<double> headings = {sim::kPi, -0.0, 0.0, sim::kPi / 2, -sim::kPi / 2,
-                                  std::nextafter(-sim::kPi, 0.0), 1e-300, -1e-300};
+  std::vector<double> headings = {sim::kPi,     -0.0,          0.0,
+                                  sim::kPi / 2, -sim::kPi / 2, std::nextafter(-sim::kPi, 0.0),
+                                  1e-300,       -1e-300};
   for (int i = 0; i < 200000; ++i) headings.push_back(u(rng));
   for (int e = 1; e < 60; ++e) headings.push_back(std::ldexp(u(rng), -e));
   int missing = 0;

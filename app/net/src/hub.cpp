@@ -47,8 +47,7 @@ Hub::Hub(const ServeOptions& options, std::array<bool, sim::kTeams> remote,
     // Two programs on one machine cannot both listen on one unicast port.
     if (options.vision[0] == options.vision[1] && !options.vision[0].multicast()) {
       throw std::invalid_argument("--blue-vision and --yellow-vision are both " +
-                                  options.vision[0].str() +
-                                  ": give each remote team its own port");
+                                  options.vision[0].str() + ": give each remote team its own port");
     }
     if (options.referee[0] == options.referee[1] && !options.referee[0].multicast()) {
       throw std::invalid_argument("--blue-referee and --yellow-referee are both " +
@@ -265,8 +264,8 @@ std::optional<sim::TeamPlacement> Hub::ownPlacement(sim::Team t, const WirePlace
     const bool values = finite(r.position.x) && finite(r.position.y) && finite(r.degrees) &&
                         (!r.radians || finite(*r.radians));
     if (r.id >= sim::kRobotsPerTeam || named[r.id] || !values) {
-      drop(std::string("a placement from the ") + name(t) + " team: robot " +
-               std::to_string(r.id) + " is unknown, named twice or not finite",
+      drop(std::string("a placement from the ") + name(t) + " team: robot " + std::to_string(r.id) +
+               " is unknown, named twice or not finite",
            counters_.bad_placement);
       return std::nullopt;
     }
@@ -352,8 +351,8 @@ void Hub::applyReplacement(sim::Match& match, const WireReplacement& r) {
     p.ball = b;
   }
   for (const WireRobotReplacement& x : r.robots) {
-    if (x.id >= sim::kRobotsPerTeam || !finite(x.pose.position.x) ||
-        !finite(x.pose.position.y) || !finite(x.pose.heading)) {
+    if (x.id >= sim::kRobotsPerTeam || !finite(x.pose.position.x) || !finite(x.pose.position.y) ||
+        !finite(x.pose.heading)) {
       drop("a replacement: robot " + std::to_string(x.id) + " is unknown or not finite",
            counters_.replacements_invalid);
       return;
@@ -377,9 +376,9 @@ void Hub::beforeStep(sim::Match& match) {
   for (const WireReplacement& r : replacements_) applyReplacement(match, r);
   replacements_.clear();
   if (options_.spectators.empty()) return;
-  const std::string bytes = encodeVision(
-      frameOf(match.world().state(), match.referee().score(), match.config().sim.dt), field_,
-      std::nullopt);
+  const std::string bytes =
+      encodeVision(frameOf(match.world().state(), match.referee().score(), match.config().sim.dt),
+                   field_, std::nullopt);
   for (const Endpoint& e : options_.spectators) send(e, bytes);
 }
 

@@ -28,9 +28,6 @@ PlayClient::PlayClient(const PlayOptions& options, std::unique_ptr<sim::TeamPoli
       out_(UdpSocket::sender(options.reach.other_hosts || options.reach.multicast)) {
   checkReach(options.commands, options.reach, "--commands");
   checkReach(options.placements, options.reach, "--placements");
-  if (!options.vision.loopback() && !options.vision.multicast() && !options.reach.other_hosts) {
-    checkReach(options.vision, options.reach, "--vision");
-  }
 }
 
 void PlayClient::note(const std::string& text) {
@@ -58,8 +55,8 @@ sim::Team PlayClient::leagueLeftTeam() const {
     case SideRule::Auto:
       break;
   }
-  const bool second = last_command_.half == sim::Half::Second ||
-                      last_command_.half == sim::Half::OvertimeSecond;
+  const bool second =
+      last_command_.half == sim::Half::Second || last_command_.half == sim::Half::OvertimeSecond;
   return second ? sim::Team::Yellow : sim::Team::Blue;
 }
 
@@ -95,10 +92,10 @@ void PlayClient::processTagged(const RefereeMessage& m) {
     restart.team = r.ours ? options_.team : other(options_.team);
     const sim::RestartView view =
         sim::restartView(restart, options_.team, r.seen.left_team, r.ball);
-    answerPlacement(view,
-                    observationFromSeen(r.seen, options_.team, options_.dt, &options_.field,
-                                        &options_.robot),
-                    r.seen.left_team, tag.index);
+    answerPlacement(
+        view,
+        observationFromSeen(r.seen, options_.team, options_.dt, &options_.field, &options_.robot),
+        r.seen.left_team, tag.index);
   }
   if (tag.game_over) game_over_ = true;
 }
@@ -164,7 +161,8 @@ void PlayClient::takeReferee(const std::string& bytes) {
 
 void PlayClient::tickTagged(const Vision& v) {
   const VisionTag& tag = *v.tag;
-  if (last_tick_ >= 0 && tag.tick > last_tick_ + 1) counters_.lost_frames += tag.tick - last_tick_ - 1;
+  if (last_tick_ >= 0 && tag.tick > last_tick_ + 1)
+    counters_.lost_frames += tag.tick - last_tick_ - 1;
   Seen seen{tag.tick, tag.left_team, v.frame, last_command_,
             last_command_.foul == sim::Foul::GameOn};
   const sim::Observation obs =
@@ -188,9 +186,9 @@ void PlayClient::tickLeague(const WireFrame& f) {
     }
   }
   if (!f.has_ball) merged.ball = last_frame_.ball;
-  const double dt =
-      last_step_ >= 0 ? (static_cast<double>(f.step_ms) - static_cast<double>(last_step_)) * 1e-3
-                      : options_.dt;
+  const double dt = last_step_ >= 0
+                        ? (static_cast<double>(f.step_ms) - static_cast<double>(last_step_)) * 1e-3
+                        : options_.dt;
   Seen seen{league_ticks_, left, merged, last_command_, last_command_.foul == sim::Foul::GameOn};
   sim::Observation obs =
       observationFromSeen(seen, options_.team, dt, &options_.field, &options_.robot);

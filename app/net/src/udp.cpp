@@ -58,7 +58,7 @@ UdpSocket UdpSocket::listen(const Endpoint& local, const std::string& what) {
   const sockaddr_in a = toSockaddr(local);
   if (::bind(s.fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
     throw std::invalid_argument(what + ": cannot listen on " + local.str() + ": " +
-                             std::strerror(errno));
+                                std::strerror(errno));
   }
   if (local.multicast()) {
     ip_mreq m{};
@@ -66,7 +66,7 @@ UdpSocket UdpSocket::listen(const Endpoint& local, const std::string& what) {
     m.imr_interface.s_addr = htonl(INADDR_ANY);
     if (::setsockopt(s.fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &m, sizeof m) != 0) {
       throw std::invalid_argument(what + ": cannot join " + local.str() + ": " +
-                               std::strerror(errno));
+                                  std::strerror(errno));
     }
   }
   return s;
@@ -90,8 +90,8 @@ UdpSocket UdpSocket::sender(bool any_source) {
 
 bool UdpSocket::sendTo(const Endpoint& to, const std::string& bytes) const {
   const sockaddr_in a = toSockaddr(to);
-  const ssize_t n = ::sendto(fd_, bytes.data(), bytes.size(), 0,
-                             reinterpret_cast<const sockaddr*>(&a), sizeof a);
+  const ssize_t n =
+      ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&a), sizeof a);
   return n == static_cast<ssize_t>(bytes.size());
 }
 

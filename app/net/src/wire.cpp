@@ -172,8 +172,9 @@ std::optional<double> headingPreimage(const sim::TeamFrame& frame, double target
 
 sim::RefereeView viewOf(const sim::RefereeCommand& c, sim::Team team, sim::Team left_team) {
   const sim::TeamFrame frame(team, left_team);
-  const sim::Whose whose =
-      !c.team ? sim::Whose::Nobody : *c.team == team ? sim::Whose::Us : sim::Whose::Them;
+  const sim::Whose whose = !c.team           ? sim::Whose::Nobody
+                           : *c.team == team ? sim::Whose::Us
+                                             : sim::Whose::Them;
   return {c.foul, whose, frame.quadrant(c.quadrant), c.half, c.half_time};
 }
 
@@ -412,8 +413,8 @@ WirePlacement placementOf(const sim::TeamPlacement& own, sim::Team team, sim::Te
   p.answers_index = answers_index;
   for (int i = 0; i < sim::kRobotsPerTeam; ++i) {
     const sim::Pose world = frame.pose(own[i]);
-    p.robots.push_back({static_cast<std::uint32_t>(i), world.position,
-                        world.heading * kDegPerRad, world.heading});
+    p.robots.push_back(
+        {static_cast<std::uint32_t>(i), world.position, world.heading * kDegPerRad, world.heading});
   }
   return p;
 }

@@ -19,7 +19,7 @@ struct Endpoint {
 
 // Where sends may go beyond 127.0.0.0/8 (each needs its own flag).
 struct Reach {
-  bool multicast = false;   // --multicast: league groups such as 224.0.0.1
+  bool multicast = false;    // --multicast: league groups such as 224.0.0.1
   bool other_hosts = false;  // --other-hosts: unicast to other machines
 };
 

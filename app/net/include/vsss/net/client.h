@@ -49,8 +49,8 @@ struct PlayCounters {
   std::int64_t referee_commands = 0;   // commands handed to the policy
   std::int64_t duplicate_referee = 0;  // repeats of a command already handled
   std::int64_t placements_sent = 0;
-  std::int64_t malformed = 0;          // datagrams that are not the port's message
-  std::int64_t referee_waits = 0;      // frames that gave up waiting for referee datagrams
+  std::int64_t malformed = 0;      // datagrams that are not the port's message
+  std::int64_t referee_waits = 0;  // frames that gave up waiting for referee datagrams
 };
 
 class PlayClient {
@@ -69,8 +69,8 @@ class PlayClient {
   void takeReferee(const std::string& bytes);
   void processTagged(const RefereeMessage& m);
   void processLeague(const sim::RefereeCommand& c);
-  void answerPlacement(const sim::RestartView& view, const sim::Observation& obs,
-                       sim::Team left, std::optional<std::uint32_t> index);
+  void answerPlacement(const sim::RestartView& view, const sim::Observation& obs, sim::Team left,
+                       std::optional<std::uint32_t> index);
   bool takeVision(const Vision& v);  // false: kept aside until referee datagrams arrive
   void tickTagged(const Vision& v);
   void tickLeague(const WireFrame& f);

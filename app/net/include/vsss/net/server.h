@@ -26,26 +26,26 @@ struct ServeOptions {
   std::array<Endpoint, sim::kTeams> referee{{{0x7f000001, 10003}, {0x7f000001, 10003}}};
   std::vector<Endpoint> spectators;  // more vision destinations: the true state, untagged
   Reach reach;
-  bool realtime = false;            // else lockstep
-  double frame_timeout = 1.0;       // s of wall time a lockstep frame waits for a team
-  double placement_timeout = 1.0;   // s of wall time to wait for a team's placement
-  double resend_interval = 0.05;    // s: while waiting, frames and referee datagrams are resent
-  std::optional<double> command_timeout;  // s of simulated time: a silent team's robots stop
-  double connect_timeout = 10.0;    // s to wait for each remote team before the game
+  bool realtime = false;           // else lockstep
+  double frame_timeout = 1.0;      // s of wall time a lockstep frame waits for a team
+  double placement_timeout = 1.0;  // s of wall time to wait for a team's placement
+  double resend_interval = 0.05;   // s: while waiting, frames and referee datagrams are resent
+  std::optional<double> command_timeout;   // s of simulated time: a silent team's robots stop
+  double connect_timeout = 10.0;           // s to wait for each remote team before the game
   sim::Team first_left = sim::Team::Blue;  // as MatchConfig::first_left
-  bool replacement_free = false;    // --referee none: replacements are taken at any time
-  int log_limit = 50;               // drop lines printed; later drops are only counted
+  bool replacement_free = false;           // --referee none: replacements are taken at any time
+  int log_limit = 50;                      // drop lines printed; later drops are only counted
 };
 
 struct TeamLinkCounters {
   std::int64_t frames_sent = 0;
-  std::int64_t command_packets = 0;   // packets that commanded this team's robots
-  std::int64_t frame_timeouts = 0;    // lockstep waits that ran out
+  std::int64_t command_packets = 0;  // packets that commanded this team's robots
+  std::int64_t frame_timeouts = 0;   // lockstep waits that ran out
   std::int64_t placement_timeouts = 0;
   std::int64_t placements_received = 0;
-  std::int64_t stale_packets = 0;     // answers to an older frame than one already applied
-  std::int64_t late_placements = 0;   // placements when none was asked for (or too late)
-  std::int64_t stopped_ticks = 0;     // ticks the command timeout held the robots still
+  std::int64_t stale_packets = 0;    // answers to an older frame than one already applied
+  std::int64_t late_placements = 0;  // placements when none was asked for (or too late)
+  std::int64_t stopped_ticks = 0;    // ticks the command timeout held the robots still
   std::int64_t resends = 0;
 };
 
@@ -105,12 +105,12 @@ class Hub {
   };
   struct Link {
     bool remote = false;
-    sim::TeamCommands in_force{};      // a robot's last command stays in force
-    bool heard = false;                // anything received from this team yet
-    double last_heard = 0.0;           // s simulated, when commands last arrived
-    bool stopped = false;              // the command timeout holds the robots still
+    sim::TeamCommands in_force{};  // a robot's last command stays in force
+    bool heard = false;            // anything received from this team yet
+    double last_heard = 0.0;       // s simulated, when commands last arrived
+    bool stopped = false;          // the command timeout holds the robots still
     std::int64_t last_answer_tick = -1;
-    std::int64_t waiting_tick = -1;    // the lockstep frame waited for
+    std::int64_t waiting_tick = -1;  // the lockstep frame waited for
     bool answered = false;
     std::uint32_t referee_sent = 0;    // RefereeTag.index of the next datagram
     std::vector<Queued> queue;         // commands seen this tick, sent with the next datagram
