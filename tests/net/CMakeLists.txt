@@ -1,7 +1,7 @@
 # The league's protocols, on 127.0.0.1 only (no multicast, no other address). Every test picks
 # its own free ports, so ctest -j2 runs do not collide.
 vsss_test(test_net LABEL net
-  SOURCES test_wire.cpp test_hub.cpp
+  SOURCES test_wire.cpp test_hub.cpp test_play_client.cpp
   LIBS vsss_net vsss_app Threads::Threads)
 
 # vsss serve + vsss play over loopback == vsss match, bit for bit (short games).

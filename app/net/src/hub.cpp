@@ -333,8 +333,7 @@ sim::TeamCommands Hub::frame(sim::Team t, const sim::Observation& obs) {
 }
 
 void Hub::applyReplacement(sim::Match& match, const WireReplacement& r) {
-  const bool allowed = options_.replacement_free || match.referee().phase() == sim::Phase::Halted;
-  if (!allowed) {
+  if (!options_.replacement_free) {
     drop("a replacement: the automatic referee places the bodies (placements go to " +
              options_.placements.str() + "); run with --referee none to move them",
          counters_.replacements_refused);

@@ -200,7 +200,10 @@ void PlayClient::tickLeague(const WireFrame& f) {
   last_obs_ = obs;
   last_step_ = f.step_ms;
   ++league_ticks_;
-  sendCommands(policy_->tick(obs), std::nullopt);
+  // FIRASim obeys whatever it gets: keep still outside GAME_ON, as vsss-bt's match enforces
+  // (vsss serve gets the policy's own commands, zeroes and counts them itself).
+  const sim::TeamCommands c = policy_->tick(obs);
+  sendCommands(obs.playing ? c : sim::TeamCommands{}, std::nullopt);
   ++counters_.frames;
 }
 
@@ -214,7 +217,10 @@ bool PlayClient::takeVision(const Vision& v) {
       }
       return true;
     }
-    if (last_step_ >= 0 && v.frame.step_ms > last_step_ + 40) ++counters_.lost_frames;
+    if (last_step_ >= 0) {  // FIRASim sends a frame every 16 ms of simulated time
+      const double frames = std::round(static_cast<double>(v.frame.step_ms - last_step_) / 16.0);
+      if (frames > 1) counters_.lost_frames += static_cast<std::int64_t>(frames) - 1;
+    }
     tickLeague(v.frame);
     return true;
   }

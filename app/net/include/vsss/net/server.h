@@ -87,8 +87,8 @@ class Hub {
                                               const sim::Observation& obs);
   sim::TeamCommands frame(sim::Team t, const sim::Observation& obs);
 
-  // Between ticks: replacements that arrived are applied (when allowed); spectators get the
-  // true state.
+  // Between ticks: replacements that arrived are applied (only with replacement_free: the
+  // automatic referee places the bodies itself); spectators get the true state.
   void beforeStep(sim::Match& match);
   // After the game: the last referee datagrams, marked game over.
   void finish();
