@@ -9,6 +9,7 @@ packages=(
   libtinyxml2-dev libyaml-cpp-dev nlohmann-json3-dev libboost-math-dev
   libosmesa6-dev libstb-dev zlib1g-dev
   clang libclang-rt-14-dev  # the libFuzzer targets (docs/INPUT.md#fuzzing), run briefly by CI
+  libprotobuf-dev protobuf-compiler python3-protobuf  # app/net: the league's protocols
   chromium  # the report page test screenshots it headless (skips when absent)
 )
 
