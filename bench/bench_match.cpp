@@ -1,6 +1,15 @@
-// bench_match: real-time factor of full 10-minute games (chaser vs chaser, BT vs FSM) and the
-// cost of one coach tick for the BT and the FSM coach, next to the world-only figure of
-// bench_sim. Usage: bench_match [games per pairing, default 3]
+// bench_match: real-time factor of full 10-minute games (chaser vs chaser, BT vs FSM), where a
+// BT-vs-FSM game's ticks go (per-phase profile) and the cost of one coach tick for the BT and the
+// FSM coach, next to the world-only figure of bench_sim.
+// Usage: bench_match [games per pairing, default 3]
+//
+// The profile times 1 tick in kSampleStride of a real game through Match's TickProbe; the other
+// ticks read no clock, so the profiled game runs at the speed of an unprofiled one (both are
+// played, interleaved, and their speeds printed side by side), and it is the same game: its
+// final hash is checked against the unprofiled one's. One clock read's own cost is measured
+// and taken off every timed interval.
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +20,8 @@
 #include "vsss/sim/match.h"
 #include "vsss/strategy/bt_coach.h"
 #include "vsss/strategy/coached_team.h"
+#include "vsss/strategy/diff_drive.h"
+#include "vsss/strategy/formation.h"
 #include "vsss/strategy/fsm_coach.h"
 
 namespace {
@@ -20,6 +31,11 @@ using namespace vsss;
 
 double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+std::unique_ptr<strategy::Coach> coach(const std::string& name) {
+  if (name == "bt") return std::make_unique<strategy::BtCoach>();
+  return std::make_unique<strategy::FsmCoach>();
 }
 
 std::unique_ptr<sim::TeamPolicy> team(const char* name) {
@@ -96,6 +112,208 @@ class Recorder : public sim::TeamPolicy {
   std::unique_ptr<sim::TeamPolicy> inner_;
 };
 
+// --- the per-tick profile -------------------------------------------------------------------
+
+constexpr int kSampleStride = 32;  // 1 tick in 32 is timed
+
+// Where a tick's time goes. Match's phases, with its Policy phase split by ProfiledTeam.
+enum Bucket {
+  kObservation,
+  kPolicyCall,
+  kCoach,
+  kBehaviours,
+  kPhysics,
+  kReferee,
+  kRecording,
+  kBuckets
+};
+constexpr const char* kBucketNames[kBuckets] = {"observation (vision noise, own frame)",
+                                                "policy call",
+                                                "coaches (decide)",
+                                                "behaviours + controller",
+                                                "physics (World::step)",
+                                                "referee (rules, restarts, placements)",
+                                                "recording"};
+
+// Times the sampled ticks; on the others it only counts. Also the clock ProfiledTeam reads.
+class PhaseClock : public sim::TickProbe {
+ public:
+  PhaseClock() {
+    // One clock read's cost: the least of many back-to-back pairs.
+    double least = 1e9;
+    for (int k = 0; k < 2000; ++k) {
+      const auto a = Clock::now();
+      const auto b = Clock::now();
+      least = std::min(least, std::chrono::duration<double>(b - a).count());
+    }
+    read_cost_ = least;
+  }
+  void enter(sim::TickPhase phase) override {
+    switch (phase) {
+      case sim::TickPhase::Observation:
+        to(kObservation);
+        break;
+      case sim::TickPhase::Policy:
+        to(kPolicyCall);
+        break;
+      case sim::TickPhase::Physics:
+        to(kPhysics);
+        break;
+      case sim::TickPhase::Referee:
+        to(kReferee);
+        break;
+      case sim::TickPhase::Recording:
+        to(kRecording);
+        break;
+      case sim::TickPhase::Done:
+        if (sampling_) {
+          to(kBuckets);
+          ++samples_;
+        }
+        sampling_ = ++ticks_ % kSampleStride == 0;
+        current_ = kBuckets;
+        break;
+    }
+  }
+  // Starts bucket b now (sampled ticks only); kBuckets: nothing.
+  void to(int b) {
+    if (!sampling_) return;
+    const auto now = Clock::now();
+    if (current_ != kBuckets) {
+      seconds_[current_] +=
+          std::max(0.0, std::chrono::duration<double>(now - last_).count() - read_cost_);
+    }
+    current_ = b;
+    last_ = now;
+  }
+  double secondsPerTick(int b) const { return samples_ ? seconds_[b] / samples_ : 0.0; }
+  std::int64_t samples() const { return samples_; }
+  double readCost() const { return read_cost_; }
+
+ private:
+  std::array<double, kBuckets> seconds_{};
+  Clock::time_point last_;
+  int current_ = kBuckets;
+  bool sampling_ = false;
+  std::int64_t ticks_ = 0;
+  std::int64_t samples_ = 0;
+  double read_cost_ = 0.0;
+};
+
+// CoachedTeam's tick with a clock between the coach and the behaviours (same coach, same
+// behaviours, same calls in the same order: the game's hash proves it).
+class ProfiledTeam : public sim::TeamPolicy {
+ public:
+  ProfiledTeam(const std::string& coach_name, PhaseClock& clock)
+      : coach_(coach(coach_name)), clock_(clock) {}
+  std::string name() const override { return coach_->name(); }
+  void onReferee(const sim::RefereeView& c, const sim::Observation& o) override {
+    coach_->onReferee(c, o);
+  }
+  std::optional<sim::TeamPlacement> proposePlacement(const sim::RestartView& r,
+                                                     const sim::Observation& o) override {
+    return strategy::placementForRoles(r, coach_->roles(), *o.field);
+  }
+  sim::TeamCommands tick(const sim::Observation& o) override {
+    clock_.to(kCoach);
+    coach_->update(o);
+    clock_.to(kBehaviours);
+    const sim::TeamCommands c = behaviours_.act(o, coach_->roles());
+    // Inputs for timing the controller apart: the robots of a sampled tick and their targets.
+    if (robots.size() < 20000 && o.tick % kSampleStride == 0) {
+      ++sampled_ticks;
+      for (int i = 0; i < sim::kRobotsPerTeam; ++i) {
+        const auto& target = behaviours_.targets()[i];
+        if (target) robots.push_back({o.own[i], sim::angleOf(*target - o.own[i].pose.position)});
+      }
+    }
+    return c;
+  }
+  std::vector<std::pair<sim::RobotState, double>> robots;  // state, heading to its target
+  std::int64_t sampled_ticks = 0;
+
+ private:
+  std::unique_ptr<strategy::Coach> coach_;
+  strategy::Behaviours behaviours_;
+  PhaseClock& clock_;
+};
+
+// The controller's cost per call (followHeading), on robots and headings of a real game.
+double controllerSecondsPerCall(const std::vector<std::pair<sim::RobotState, double>>& robots) {
+  if (robots.empty()) return 0.0;
+  const sim::RobotModel model;
+  strategy::DiffDriveController drive{strategy::DriveGains{}};
+  double sink = 0.0;
+  const int repeats = 20;
+  const auto start = Clock::now();
+  for (int r = 0; r < repeats; ++r) {
+    for (const auto& [robot, heading] : robots) {
+      const sim::WheelCommand w = drive.followHeading(robot, heading, 1.0, model);
+      sink += w.left - w.right;
+    }
+  }
+  const double wall = seconds(start);
+  if (sink == 12345.678) std::printf(" ");  // keeps the loop from being optimised away
+  return wall / (repeats * static_cast<double>(robots.size()));
+}
+
+void profileGames(int games) {
+  PhaseClock clock;
+  double plain_wall = 0.0, profiled_wall = 0.0;
+  std::int64_t ticks = 0;
+  bool same = true;
+  std::vector<std::pair<sim::RobotState, double>> robots;
+  std::int64_t robot_ticks = 0;
+  for (int g = 0; g < games; ++g) {
+    sim::Match plain(gameConfig(100 + g), team("bt"), team("fsm"));
+    auto start = Clock::now();
+    const sim::MatchResult a = plain.run();
+    plain_wall += seconds(start);
+
+    auto blue = std::make_unique<ProfiledTeam>("bt", clock);
+    auto yellow = std::make_unique<ProfiledTeam>("fsm", clock);
+    ProfiledTeam& b = *blue;
+    sim::Match profiled(gameConfig(100 + g), std::move(blue), std::move(yellow));
+    profiled.setProbe(&clock);
+    start = Clock::now();
+    const sim::MatchResult p = profiled.run();
+    profiled_wall += seconds(start);
+    same = same && p.final_hash == a.final_hash && p.ticks == a.ticks;
+    ticks += a.ticks;
+    robots.insert(robots.end(), b.robots.begin(), b.robots.end());
+    robot_ticks += b.sampled_ticks;
+  }
+  const double tick_plain = plain_wall / static_cast<double>(ticks);
+  const double tick_profiled = profiled_wall / static_cast<double>(ticks);
+  // Robots driving to a target per tick (both teams, counted on the blue team's sampled ticks).
+  const double calls_per_tick = 2.0 * static_cast<double>(robots.size()) /
+                                std::max<double>(1.0, static_cast<double>(robot_ticks));
+  const double controller = controllerSecondsPerCall(robots) * calls_per_tick;
+  std::printf(
+      "per-tick profile of bt vs fsm (%d games, %lld of %lld ticks timed, 1 in %d; clock "
+      "read %.0f ns, taken off):\n",
+      games, static_cast<long long>(clock.samples()), static_cast<long long>(ticks), kSampleStride,
+      clock.readCost() * 1e9);
+  std::printf("  unprofiled %.2f us/tick, profiled %.2f us/tick (%+.1f %%), same games: %s\n",
+              tick_plain * 1e6, tick_profiled * 1e6, 100.0 * (tick_profiled / tick_plain - 1.0),
+              same ? "yes" : "NO");
+  double total = 0.0;
+  for (int b = 0; b < kBuckets; ++b) total += clock.secondsPerTick(b);
+  for (int b = 0; b < kBuckets; ++b) {
+    double t = clock.secondsPerTick(b);
+    if (b == kBehaviours) t -= controller;
+    std::printf("  %-40s %7.0f ns/tick %5.1f %%\n",
+                b == kBehaviours ? "behaviours (navigation, roles)" : kBucketNames[b], t * 1e9,
+                100.0 * t / total);
+    if (b == kBehaviours) {
+      std::printf("  %-40s %7.0f ns/tick %5.1f %%\n", "controller (est., timed apart)",
+                  controller * 1e9, 100.0 * controller / total);
+    }
+  }
+  std::printf("  %-40s %7.0f ns/tick (sampled ticks; whole game %.0f ns/tick)\n", "sum",
+              total * 1e9, tick_profiled * 1e9);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,6 +321,7 @@ int main(int argc, char** argv) {
   std::printf("bench_match: full 10-minute games with the automatic referee\n");
   benchGames("chaser", "chaser", games);
   benchGames("bt", "fsm", games);
+  profileGames(games);
 
   auto recorder = std::make_unique<Recorder>(team("bt"));
   Recorder& seen = *recorder;

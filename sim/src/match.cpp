@@ -99,7 +99,9 @@ void Match::step() {
   if (finished()) return;
   Commands commands{};
   for (Team t : {Team::Blue, Team::Yellow}) {
+    mark(TickPhase::Observation);
     const Observation obs = observe(t);
+    mark(TickPhase::Policy);
     TeamCommands c = policies_[index(t)]->tick(obs);
     if (!obs.playing) {
       if (!isStill(c)) ++counters_[index(t)].moves_while_stopped;
@@ -107,11 +109,16 @@ void Match::step() {
     }
     commands[index(t)] = c;
   }
+  mark(TickPhase::Physics);
   const StepEvents events = world_.step(commands);
+  mark(TickPhase::Observation);
   seen_.push_back(world_.state());
   while (static_cast<int>(seen_.size()) > config_.vision.latency_ticks + 1) seen_.pop_front();
+  mark(TickPhase::Referee);
   apply(referee_.update(world_, events));
+  mark(TickPhase::Recording);
   recordTick();
+  mark(TickPhase::Done);
 }
 
 void Match::order(const RefereeCommand& command) {

@@ -64,6 +64,14 @@ struct MatchResult {
   std::uint64_t final_hash = 0;
 };
 
+// The parts of one Match::step, for profilers (bench_match). sim reads no clock; a probe may.
+enum class TickPhase : std::uint8_t { Observation, Policy, Physics, Referee, Recording, Done };
+class TickProbe {
+ public:
+  virtual ~TickProbe() = default;
+  virtual void enter(TickPhase phase) = 0;  // as each part of a step begins; Done at its end
+};
+
 class Match {
  public:
   Match(const MatchConfig& config, std::unique_ptr<TeamPolicy> blue,
@@ -92,11 +100,16 @@ class Match {
   const PolicyCounters& counters(Team t) const { return counters_[index(t)]; }
   // What `team` sees now (with vision noise and latency as configured).
   Observation observe(Team team);
+  // Told where each step is (nullptr: nobody, the default).
+  void setProbe(TickProbe* probe) { probe_ = probe; }
 
  private:
   void apply(const RefereeStep& step);
   RefereeView viewFor(Team team, const RefereeCommand& c) const;
   void recordTick();
+  void mark(TickPhase phase) {
+    if (probe_) probe_->enter(phase);
+  }
 
   MatchConfig config_;
   World world_;
@@ -110,6 +123,7 @@ class Match {
   Recording recording_;
   std::array<TeamLabels, kTeams> last_labels_;
   std::vector<std::string> notes_;  // scratch for takeNotes
+  TickProbe* probe_ = nullptr;
 };
 
 // The team that kicks off first, drawn from the match seed.
