@@ -19,10 +19,15 @@ bool isStill(const TeamCommands& c) {
   return true;
 }
 
-RobotState toFrame(const TeamFrame& f, RobotState r) {
-  r.pose = f.pose(r.pose);
-  r.velocity = f.vector(r.velocity);
-  return r;
+// Wraps an angle to (-pi, pi] with one add when it is within 3 pi (a heading turned by pi plus
+// any sane noise), where wrapAngle's fmod would cost more than the rest of a robot's observation.
+double wrapNear(double a) {
+  if (a > kPi) {
+    a -= 2.0 * kPi;
+  } else if (a <= -kPi) {
+    a += 2.0 * kPi;
+  }
+  return wrapAngle(a);  // returns at once unless the noise was larger than pi
 }
 
 }  // namespace
@@ -77,13 +82,17 @@ Observation Match::observe(Team team) {
   o.time = world_.state().time;
   o.dt = config_.sim.dt;
   o.ball = {frame.point(blur(s.ball.position)), frame.vector(s.ball.velocity)};
+  // Headings turn into the own frame and get their noise in one wrap.
+  const double turn = frame.turned() ? kPi : 0.0;
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     for (Team t : {team, other(team)}) {
       RobotState r = s.robot(t, i);
-      r.pose.position = blur(r.pose.position);
-      if (noise.heading_sd != 0.0)
-        r.pose.heading = wrapAngle(r.pose.heading + noise.heading_sd * rng.normal());
-      (t == team ? o.own : o.opponents)[i] = toFrame(frame, r);
+      r.pose.position = frame.point(blur(r.pose.position));
+      r.velocity = frame.vector(r.velocity);
+      double heading = r.pose.heading + turn;
+      if (noise.heading_sd != 0.0) heading += noise.heading_sd * rng.normal();
+      r.pose.heading = wrapNear(heading);
+      (t == team ? o.own : o.opponents)[i] = r;
     }
   }
   o.referee = viewFor(team, referee_.lastCommand());

@@ -1,5 +1,6 @@
 #pragma once
-// Seeded, portable random numbers (xoshiro256** seeded through SplitMix64, Box-Muller normals).
+// Seeded, portable random numbers (xoshiro256** seeded through SplitMix64, polar Box-Muller
+// normals).
 // The standard library's distributions differ between implementations; these do not. Every match
 // owns its generators: there is no global RNG.
 #include <cmath>
@@ -26,18 +27,24 @@ class Rng {
   // Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  // Standard normal (mean 0, deviation 1).
+  // Standard normal (mean 0, deviation 1): Marsaglia's polar form of Box-Muller. A point drawn
+  // uniformly in the unit disc gives two independent normals, both used, for one log and one
+  // square root and no sine or cosine (the plain form's sin/cos cost as much as the rest).
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    const double u1 = 1.0 - uniform();  // (0, 1]
-    const double u2 = uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    spare_ = r * std::sin(2.0 * 3.14159265358979323846 * u2);
+    double u, v, s;
+    do {                          // accepts pi/4 of the draws
+      u = 2.0 * uniform() - 1.0;  // [-1, 1)
+      v = 2.0 * uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double m = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * m;
     has_spare_ = true;
-    return r * std::cos(2.0 * 3.14159265358979323846 * u2);
+    return u * m;
   }
 
  private:
