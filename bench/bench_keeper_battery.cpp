@@ -2,7 +2,8 @@
 // banked off a side wall, and a second shot right after each save. Prints the save rate per kind
 // and speed and what beat the keeper. The keeper is the coach's own (BT or FSM, same behaviour);
 // the field defenders are switched off and parked up the field, so only the keeper defends.
-// Usage: bench_keeper_battery [bt|fsm]
+// Usage: bench_keeper_battery [bt|fsm] [--list]   (--list: one line per goal conceded)
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -26,8 +27,22 @@ enum class Kind { Direct, Banked, Second };
 constexpr const char* kKindName[] = {"direct", "banked", "second"};
 
 // What beat the keeper, judged from the keeper and ball when the ball crossed the keeper's line.
-enum class Beaten { Stuck, WrongWay, TooSlow, DeflectedIn, Count };
-constexpr const char* kBeatenName[] = {"stuck", "wrong way", "too slow", "deflected in"};
+enum class Beaten { Wedged, Stuck, WrongWay, TooSlow, DeflectedIn, Count };
+constexpr const char* kBeatenName[] = {"wedged", "stuck", "wrong way", "too slow", "deflected in"};
+
+// The smallest gap between the robot's corners and the field's walls, m.
+double wallGap(const sim::FieldModel& f, const sim::Pose& pose, double half) {
+  const Vec2 axis = sim::unitFromAngle(pose.heading);
+  const Vec2 side{-axis.y, axis.x};
+  double gap = 1e9;
+  for (double a : {-1.0, 1.0}) {
+    for (double b : {-1.0, 1.0}) {
+      gap = std::min(gap,
+                     f.signedDistanceInside(pose.position + axis * (a * half) + side * (b * half)));
+    }
+  }
+  return gap;
+}
 
 enum class Outcome { Saved, Goal, Wide };
 
@@ -87,7 +102,6 @@ void shoot(sim::Match& m, Vec2 from, Vec2 velocity) {
 ShotResult playShot(sim::Match& m) {
   const double shot_at = m.world().state().time;
   const double half = m.world().config().robot.size / 2;
-  const double wall_x = -m.world().field().halfLength();
   ShotResult r;
   bool touched = false, crossed = false;
   Beaten at_cross = Beaten::TooSlow;
@@ -109,7 +123,9 @@ ShotResult playShot(sim::Match& m) {
       const std::size_t n = keeper_track.size();
       const Vec2 moved = keeper_track[n - 1] - keeper_track[n > 30 ? n - 30 : 0];
       const double need = s.ball.position.y - k.pose.position.y;
-      if (sim::norm(moved) < 0.01) {
+      if (sim::norm(moved) < 0.01 && wallGap(m.world().field(), k.pose, half) < 0.004) {
+        at_cross = Beaten::Wedged;  // a corner on a wall, not moving
+      } else if (sim::norm(moved) < 0.01) {
         at_cross = Beaten::Stuck;
       } else if (moved.y * need < 0 && std::abs(need) > half) {
         at_cross = Beaten::WrongWay;
@@ -119,11 +135,8 @@ ShotResult playShot(sim::Match& m) {
     }
     if (s.score.yellow > goals_before) {
       r.outcome = Outcome::Goal;
-      r.beaten = touched && at_cross != Beaten::Stuck ? Beaten::DeflectedIn : at_cross;
-      // A keeper wedged against its end wall shows as stuck even if it grazed the ball.
-      if (sim::norm(k.velocity) < 0.02 && k.pose.position.x - half * 1.4 < wall_x + 0.01 &&
-          at_cross == Beaten::Stuck)
-        r.beaten = Beaten::Stuck;
+      const bool still = at_cross == Beaten::Stuck || at_cross == Beaten::Wedged;
+      r.beaten = touched && !still ? Beaten::DeflectedIn : at_cross;
       return r;
     }
     if (touched && s.ball.velocity.x > -0.05 && !crossed) {
@@ -202,11 +215,32 @@ std::vector<Shot> grid() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string coach = argc > 1 ? argv[1] : "bt";
-  if (coach != "bt" && coach != "fsm") {
-    std::fprintf(stderr, "bench_keeper_battery: unknown coach '%s' (bt or fsm)\n", coach.c_str());
-    return 2;
+  std::string coach = "bt";
+  bool list = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--list") {
+      list = true;
+    } else if (a == "bt" || a == "fsm") {
+      coach = a;
+    } else {
+      std::fprintf(stderr, "bench_keeper_battery: unknown argument '%s' (bt, fsm, --list)\n",
+                   a.c_str());
+      return 2;
+    }
   }
+  // One line per goal: the shot, where the keeper stood when it was fired, and why it went in.
+  auto report = [&](const char* kind, sim::Match& m, Vec2 from, Vec2 v, double at,
+                    const ShotResult& r) {
+    if (!list || r.outcome != Outcome::Goal) return;
+    std::printf(
+        "goal: %-6s from (%.2f, %.2f) v (%.2f, %.2f) at %.2f s, %s; keeper now (%.3f, %.3f, %.0f "
+        "deg)\n",
+        kind, from.x, from.y, v.x, v.y, at, kBeatenName[static_cast<int>(r.beaten)],
+        m.world().state().robot(sim::Team::Blue, 0).pose.position.x,
+        m.world().state().robot(sim::Team::Blue, 0).pose.position.y,
+        m.world().state().robot(sim::Team::Blue, 0).pose.heading * 180 / sim::kPi);
+  };
   const std::vector<Shot> shots = grid();
   // [kind][speed index]
   const double speed_rows[] = {0.8, 1.2, 1.6};
@@ -218,6 +252,7 @@ int main(int argc, char** argv) {
     while (m->world().state().time < kSettle) m->step();
     shoot(*m, shot.from, shot.velocity);
     const ShotResult first = playShot(*m);
+    report(kKindName[static_cast<int>(shot.kind)], *m, shot.from, shot.velocity, kSettle, first);
     const int si = shot.speed < 1.0 ? 0 : shot.speed < 1.4 ? 1 : 2;
     by[static_cast<int>(shot.kind)][si].add(first);
     total.add(first);
@@ -229,8 +264,13 @@ int main(int argc, char** argv) {
     const double far = keeper.y >= 0 ? -1.0 : 1.0;
     const Vec2 from{-0.20, far * 0.25};
     const Vec2 d = Vec2{-0.75, far * 0.12} - from;
+    const double fired = m->world().state().time;
     shoot(*m, from, d / sim::norm(d) * shot.speed);
     const ShotResult second = playShot(*m);
+    if (list && second.outcome == Outcome::Goal)
+      std::printf("after a save of: from (%.2f, %.2f) v (%.2f, %.2f) at %.2f s\n", shot.from.x,
+                  shot.from.y, shot.velocity.x, shot.velocity.y, kSettle);
+    report("second", *m, from, d / sim::norm(d) * shot.speed, fired, second);
     by[static_cast<int>(Kind::Second)][si].add(second);
     total.add(second);
   }

@@ -1,7 +1,8 @@
 name: fsm_ball_outside_own_area
 description: >
   A still ball a few cm in front of our goal area (outside the keeper's margin), our FSM team
-  defending: somebody must play it away before the referee calls it stuck (a free ball after 5 s).
+  defending: somebody must play it away (the keeper sweeps it; nobody else can get behind it
+  without entering the area) instead of leaving it until the referee calls a free ball.
 seed: 21
 time_limit: 8
 teams:
@@ -21,8 +22,8 @@ start:
     blue: [Goalkeeper, Wingback, Fullback]
 expect:
   eventually:
-    - ball_in: {x: [-0.40, 0.75], y: [-0.65, 0.65]}
-      within: 4.5
+    - ball_in: {x: [-0.42, 0.75], y: [-0.65, 0.65]}
+      within: 2.0
   always:
     - valid_roles: blue
   never:

@@ -63,17 +63,18 @@ double areaGap(const sim::FieldModel& f, sim::Side side, Vec2 p) {
   return std::hypot(dx, dy);
 }
 
-// The speed from which a robot heading toward `side`'s area still stops short of it: braking at
-// 2.0 m/s^2 (well inside the 6.5 m/s^2 wheel limit, to cover the motor's lag), m/s. No limit
+// The speed from which a robot heading toward `side`'s area still stops short of it, braking at
+// `brake` (m/s^2), m/s. No limit
 // when it heads away or is already inside (it must be free to leave).
-double areaSpeedLimit(const sim::FieldModel& f, sim::Side side, Vec2 p, double heading) {
+double areaSpeedLimit(const sim::FieldModel& f, sim::Side side, Vec2 p, double heading,
+                      double brake) {
   const double gap = areaGap(f, side, p);
   if (gap <= 0.0) return 1e9;
   const Vec2 nearest{
       sim::sign(side) * std::max(sim::sign(side) * p.x, f.halfLength() - f.goal_area_depth),
       std::clamp(p.y, -f.goal_area_width / 2, f.goal_area_width / 2)};
   if (sim::dot(sim::unitFromAngle(heading), nearest - p) <= 0.0) return 1e9;
-  return std::sqrt(2.0 * 2.0 * std::max(0.0, gap - 0.02)) + 0.05;
+  return std::sqrt(2.0 * brake * std::max(0.0, gap - 0.02)) + 0.05;
 }
 
 }  // namespace
@@ -86,6 +87,31 @@ Vec2 Behaviours::keepOutOfOwnArea(Vec2 p, const sim::FieldModel& f) const {
 Vec2 Behaviours::keepOutOfTheirArea(Vec2 p, const sim::FieldModel& f) const {
   if (!inArea(f, sim::Side::Right, p, p_.area_clearance)) return p;
   return {f.halfLength() - f.goal_area_depth - p_.area_clearance, p.y};
+}
+
+bool Behaviours::keeperSweeps(const Context& c) const {
+  const auto& ball = c.obs.ball;
+  if (sim::norm(ball.velocity) >= 0.3) return false;
+  if (inArea(c.field, sim::Side::Left, ball.position, p_.keeper_ball_margin)) return false;
+  if (!inArea(c.field, sim::Side::Left, ball.position, p_.keeper_sweep)) return false;
+  for (const auto& r : c.obs.opponents) {
+    if (sim::distance(r.pose.position, ball.position) < p_.sweep_contest) return false;
+  }
+  return true;
+}
+
+Vec2 Behaviours::clearOfSweep(const Context& c, Vec2 p) const {
+  if (!keeperSweeps(c)) return p;
+  const Vec2 ball = c.obs.ball.position;
+  const Vec2 goal = c.field.goalCentre(sim::Side::Left);
+  const Vec2 out = (ball - goal) / std::max(1e-6, sim::distance(ball, goal));
+  const Vec2 across{-out.y, out.x};
+  const double ahead = sim::dot(p - ball, out), aside = sim::dot(p - ball, across);
+  if (ahead < -0.05 || std::abs(aside) >= p_.sweep_lane) return p;
+  // Step aside toward the middle of the field when in doubt.
+  const double side = std::abs(aside) > 0.02 ? (aside > 0 ? 1.0 : -1.0)
+                                             : (sim::dot(across, -ball) >= 0 ? 1.0 : -1.0);
+  return ball + out * std::max(ahead, 0.05) + across * (side * p_.sweep_lane);
 }
 
 RobotAction Behaviours::goTo(const Context& c, Vec2 target, std::optional<double> approach,
@@ -107,10 +133,10 @@ RobotAction Behaviours::goTo(const Context& c, Vec2 target, std::optional<double
   }
   if (!isKeeper(c.roles[c.id])) {
     heading = guardArea(c.field, sim::Side::Left, here, heading, p_.area_guard);
-    speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Left, here, heading));
+    speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Left, here, heading, p_.brake));
     if (!may_enter_their_area) {
       heading = guardArea(c.field, sim::Side::Right, here, heading, p_.area_guard);
-      speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Right, here, heading));
+      speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Right, here, heading, p_.brake));
     }
   }
   const double arrive = approach ? 1.0 : std::min(1.0, gap / p_.drive.arrive_radius);
@@ -135,9 +161,11 @@ std::optional<RobotAction> Behaviours::spinKick(const Context& c, Vec2 direction
 RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
   const auto& ball = c.obs.ball;
   const Vec2 goal = c.field.goalCentre(sim::Side::Left);
-  if (inArea(c.field, sim::Side::Left, ball.position, p_.keeper_ball_margin)) {
+  const bool sweep = keeperSweeps(c);
+  if (sweep || inArea(c.field, sim::Side::Left, ball.position, p_.keeper_ball_margin)) {
     // The ball is in (or at the edge of) our area, where the field robots leave it to the
-    // keeper: clear it when it is within reach.
+    // keeper: clear it when it is within reach. A slow ball just outside it that no opponent
+    // contests is the keeper's too (sweep): nobody else can get behind it.
     const Vec2 away = ball.position - goal;
     if (auto kick = spinKick(c, away)) return *kick;
     // A slow ball left in the area is called stuck after 5 s: push it out, or, with an
@@ -155,7 +183,22 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
       if (auto back = unstick(c, false)) return *back;
       // From the goal side of the ball, drive through it; from elsewhere, get there first.
       const bool ready = sim::dot(c.me.pose.position - ball.position, out) < -0.03;
-      const Vec2 target = ready ? ball.position + out * 0.05 : goal_side;
+      Vec2 target = ready ? ball.position + out * 0.05 : goal_side;
+      if (!c.field.inGoalArea(sim::Side::Left, ball.position)) {
+        // For a ball outside the area (at its edge, or swept) the keeper's centre stays inside
+        // it, reaching the ball from there. It brakes only to stop at the area's edge, so it
+        // meets the ball at speed.
+        const double limit = sweep ? -0.005 : -0.015;
+        const double front = -(c.field.halfLength() - c.field.goal_area_depth) + limit;
+        const double side = c.field.goal_area_width / 2 + limit;
+        target = {std::min(target.x, front), std::clamp(target.y, -side, side)};
+        const double to = sim::distance(c.me.pose.position, target);
+        if (to < 0.01) return {drive_[c.id].face(c.me, sim::angleOf(out), c.robot), target};
+        return {drive_[c.id].followHeading(
+                    c.me, sim::angleOf(target - c.me.pose.position),
+                    std::min(c.top_speed * 0.6, 0.1 + std::sqrt(2.0 * p_.brake * to)), c.robot),
+                target};
+      }
       return goTo(c, target, std::nullopt, c.top_speed * 0.6, false, false);
     }
   }
@@ -179,7 +222,13 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
     return {drive_[c.id].face(c.me, sim::kPi / 2, c.robot), target};
   }
   const double along = std::max(std::abs(dy), 0.04) * (dy >= 0 ? 1.0 : -1.0);
-  const double speed = c.top_speed * std::min(1.0, (std::abs(dy) + std::abs(dx)) / 0.06);
+  double speed = c.top_speed * std::min(1.0, (std::abs(dy) + std::abs(dx)) / 0.06);
+  // Coming back to the line from in front of it, brake in time not to run past it into the
+  // goal: only the part of the speed across the line is limited.
+  if (std::abs(dx) > 0.005) {
+    const double across = std::abs(dx) / std::hypot(along, dx);
+    speed = std::min(speed, (std::sqrt(2.0 * p_.brake * std::abs(dx)) + 0.05) / across);
+  }
   return {drive_[c.id].followHeading(c.me, std::atan2(along, dx), speed, c.robot), target};
 }
 
@@ -205,11 +254,13 @@ std::optional<RobotAction> Behaviours::unstick(const Context& c, bool may_enter_
 
 RobotAction Behaviours::pushBallTo(const Context& c, Vec2 aim, bool may_enter_their_area) {
   const Vec2 ball = c.obs.ball.position;
-  if (inArea(c.field, sim::Side::Left, c.ball, p_.keeper_ball_margin)) {
+  if (keeperSweeps(c) || inArea(c.field, sim::Side::Left, c.ball, p_.keeper_ball_margin)) {
     // The ball is the keeper's: contesting it at the edge of our area gets a field robot pushed
-    // in (a penalty). Wait clear of the area, between the ball and the middle.
-    const Vec2 wait{-(c.field.halfLength() - c.field.goal_area_depth) + p_.area_wait,
-                    std::clamp(c.ball.y, -0.30, 0.30)};
+    // in (a penalty). Wait clear of the area, between the ball and the middle, out of the
+    // keeper's way.
+    const Vec2 wait =
+        clearOfSweep(c, {-(c.field.halfLength() - c.field.goal_area_depth) + p_.area_wait,
+                         std::clamp(c.ball.y, -0.30, 0.30)});
     return goTo(c, wait, std::nullopt, c.top_speed, true, may_enter_their_area);
   }
   if (auto kick = spinKick(c, aim - ball)) {
@@ -256,7 +307,7 @@ RobotAction Behaviours::fullback(const Context& c) {
     return pushBallTo(c, c.their_goal, false);
   }
   const Vec2 dir = (ball - goal) / std::max(1e-6, sim::distance(ball, goal));
-  Vec2 target = keepOutOfOwnArea(goal + dir * p_.fullback_radius, c.field);
+  Vec2 target = keepOutOfOwnArea(clearOfSweep(c, goal + dir * p_.fullback_radius), c.field);
   target.y = std::clamp(target.y, -0.45, 0.45);
   if (sim::distance(c.me.pose.position, target) < 0.02) {
     return {drive_[c.id].face(c.me, sim::angleOf(ball - c.me.pose.position), c.robot), target};
@@ -285,6 +336,58 @@ RobotAction Behaviours::penaltyKicker(const Context& c) {
   const Vec2 aim{c.their_goal.x, c.obs.opponents[keeper].pose.position.y > 0 ? -corner : corner};
   return goTo(c, c.obs.ball.position, sim::angleOf(aim - c.obs.ball.position), c.top_speed, false,
               true);
+}
+
+namespace {
+
+// The smallest gap between the robot's corners and the field's walls (goal pockets included), m,
+// with the robot moved `shift` along its heading.
+double wallGap(const sim::FieldModel& f, const sim::Pose& pose, double half, double shift) {
+  const Vec2 axis = sim::unitFromAngle(pose.heading);
+  const Vec2 side{-axis.y, axis.x};
+  const Vec2 centre = pose.position + axis * shift;
+  double gap = 1e9;
+  for (double a : {-1.0, 1.0}) {
+    for (double b : {-1.0, 1.0}) {
+      gap = std::min(gap, f.signedDistanceInside(centre + axis * (a * half) + side * (b * half)));
+    }
+  }
+  return gap;
+}
+
+}  // namespace
+
+RobotAction Behaviours::unwedge(const Context& c, const RobotAction& wanted) {
+  Wedge& w = wedge_[c.id];
+  const double now = c.obs.time;
+  const double half = c.robot.size / 2;
+  // Free once a corner is clear of the wall by twice the contact distance.
+  if (now < w.free_until && wallGap(c.field, c.me.pose, half, 0.0) > 2 * p_.wedge_contact) {
+    w.free_until = -1.0;
+  }
+  if (now < w.free_until) {
+    const double v = w.direction * 0.5 * c.robot.max_wheel_speed;
+    return {{v, v}, wanted.target};
+  }
+  const double turn = (wanted.wheels.right - wanted.wheels.left) * c.robot.wheel_radius /
+                      c.robot.wheel_track;  // rad/s asked for
+  const bool stuck = std::abs(turn) > 2.0 && std::abs(c.me.angular_velocity) < 1.0 &&
+                     sim::norm(c.me.velocity) < 0.06 &&
+                     wallGap(c.field, c.me.pose, half, 0.0) < p_.wedge_contact;
+  if (!stuck) {
+    w.since = -1.0;
+    return wanted;
+  }
+  if (w.since < 0) w.since = now;
+  if (now - w.since < p_.wedge_time) return wanted;
+  // Off the wall along whichever end gains more room.
+  w.direction = wallGap(c.field, c.me.pose, half, 0.01) >= wallGap(c.field, c.me.pose, half, -0.01)
+                    ? 1.0
+                    : -1.0;
+  w.free_until = now + p_.wedge_free_time;
+  w.since = -1.0;
+  const double v = w.direction * 0.5 * c.robot.max_wheel_speed;
+  return {{v, v}, wanted.target};
 }
 
 sim::TeamCommands Behaviours::act(const sim::Observation& obs, const RoleAssignment& roles) {
@@ -336,6 +439,7 @@ sim::TeamCommands Behaviours::act(const sim::Observation& obs, const RoleAssignm
         a = penaltyKicker(c);
         break;
     }
+    a = unwedge(c, a);
     out[i] = a.wheels;
     targets_[i] = a.target;
   }

@@ -20,13 +20,22 @@ struct BehaviourParams {
   double penalty_line_x = -0.71;     // m, the penalty defender's line
   double keeper_contest = 0.15;      // m: an opponent this near the ball: block it, not clear it
   double keeper_ball_margin = 0.03;  // m around our area within which the ball is the keeper's
-  double area_clearance = 0.05;      // m kept between a field robot's target and an area edge
-  double area_guard = 0.14;          // m from an area edge where field robots stop heading in
-  double area_wait = 0.12;           // m in front of our area where field robots wait while the
-                                     // ball is the keeper's
-  double assistant_back = 0.30;      // m the assistant stays behind the ball
-  double assistant_side = 0.28;      // m it stands off the ball's line, toward the middle
-  double fullback_radius = 0.32;     // m from our goal centre, between it and the ball
+  // A slow ball this near our area, with no opponent within sweep_contest of it, is the
+  // keeper's too: nobody else can get behind it without entering the area.
+  double keeper_sweep = 0.055;   // m outside our area: what the keeper reaches from inside it
+  double sweep_contest = 0.30;   // m
+  double sweep_lane = 0.15;      // m either side of the sweep's path kept clear by field robots
+  double area_clearance = 0.05;  // m kept between a field robot's target and an area edge
+  double area_guard = 0.14;      // m from an area edge where field robots stop heading in
+  // Deceleration the behaviours plan stops with, m/s^2: well inside what the wheels can do
+  // (6.5 m/s^2 in the legacy world, 1.25 in FIRASim's, ../shared/fidelity), to cover the motor's
+  // lag.
+  double brake = 2.0;
+  double area_wait = 0.12;        // m in front of our area where field robots wait while the
+                                  // ball is the keeper's
+  double assistant_back = 0.30;   // m the assistant stays behind the ball
+  double assistant_side = 0.28;   // m it stands off the ball's line, toward the middle
+  double fullback_radius = 0.32;  // m from our goal centre, between it and the ball
   // A spinning cube reaches 5.3 cm (half its diagonal) plus the ball's radius.
   double kick_distance = 0.07;       // m between robot and ball centres for a spin kick
   double push_distance = 0.12;       // m: closer than this and lined up, drive through the ball
@@ -37,6 +46,12 @@ struct BehaviourParams {
   double stall_time = 0.6;       // s of pushing without moving before backing off
   double backoff_time = 0.35;    // s spent backing off
   double ball_lookahead = 0.12;  // s the ball is led by when approaching it
+  // A robot with a corner on a wall that is told to turn may be wedged: the wall stops the turn,
+  // and the controller does not drive until it has turned. It then drives along its own axis,
+  // away from the wall, before turning again.
+  double wedge_contact = 0.004;   // m between a corner and a wall that counts as touching
+  double wedge_time = 0.05;       // s turning without turning before it counts as wedged
+  double wedge_free_time = 0.20;  // s spent driving off the wall
   UnivectorParams univector;
   DriveGains drive;
 };
@@ -79,7 +94,13 @@ class Behaviours {
   std::optional<RobotAction> unstick(const Context& c, bool may_enter_their_area);
   // A spin that sweeps the ball toward `direction` when it lies beside the robot.
   std::optional<RobotAction> spinKick(const Context& c, sim::Vec2 direction);
+  // `wanted`, or, while the robot is wedged against a wall, a straight drive off it.
+  RobotAction unwedge(const Context& c, const RobotAction& wanted);
   sim::Vec2 keepOutOfOwnArea(sim::Vec2 p, const sim::FieldModel& f) const;
+  // A slow, uncontested ball just outside our area that the keeper comes out to sweep away.
+  bool keeperSweeps(const Context& c) const;
+  // `p`, moved sideways out of the lane along which the keeper sweeps the ball, if it sweeps.
+  sim::Vec2 clearOfSweep(const Context& c, sim::Vec2 p) const;
   sim::Vec2 keepOutOfTheirArea(sim::Vec2 p, const sim::FieldModel& f) const;
 
   struct Stall {
@@ -90,6 +111,12 @@ class Behaviours {
   BehaviourParams p_;
   std::array<DiffDriveController, sim::kRobotsPerTeam> drive_;
   std::array<Stall, sim::kRobotsPerTeam> stall_;
+  struct Wedge {
+    double since = -1.0;       // s when the robot began turning without turning, or -1
+    double free_until = -1.0;  // s
+    double direction = 1.0;    // +1 drive forwards off the wall, -1 backwards
+  };
+  std::array<Wedge, sim::kRobotsPerTeam> wedge_;
   std::array<std::optional<sim::Vec2>, sim::kRobotsPerTeam> targets_;
 };
 
