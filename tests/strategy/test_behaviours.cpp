@@ -139,3 +139,29 @@ TEST_CASE("the goalkeeper blocks a slow ball an attacker holds in its area") {
   CHECK(sim::distance(keeper, ball) < 0.1125);
   CHECK(sim::distance(keeper, goal) < sim::distance(ball, goal));
 }
+
+TEST_CASE("the goalkeeper sweeps a still ball just outside its area unless an attacker is near") {
+  const sim::Vec2 ball{-0.555, 0.12};  // 4.5 cm in front of the area
+  sim::Observation o = testing::observation(ball, {{{-0.70, 0.0}, {-0.35, 0.30}, {-0.30, -0.25}}});
+  Behaviours b;
+  b.act(o, {R::Goalkeeper, R::Wingback, R::Fullback});
+  REQUIRE(b.targets()[0]);
+  const sim::Vec2 keeper = *b.targets()[0];
+  // It goes for the ball from the goal side, its centre inside the area.
+  CHECK(sim::distance(keeper, ball) < 0.09);
+  CHECK(testing::field().inGoalArea(sim::Side::Left, keeper));
+  // The field robots stand out of the lane along which it sweeps the ball.
+  const sim::Vec2 out = (ball - sim::Vec2{-0.75, 0.0}) / sim::distance(ball, {-0.75, 0.0});
+  for (int i = 1; i < 3; ++i) {
+    REQUIRE(b.targets()[i]);
+    const sim::Vec2 d = *b.targets()[i] - ball;
+    const double aside = std::abs(d.x * out.y - d.y * out.x);
+    CHECK((aside >= 0.149 || sim::dot(d, out) < -0.05));
+  }
+
+  o.opponents[0].pose = {{-0.40, 0.20}, sim::kPi};  // an attacker 0.18 m from the ball
+  Behaviours contested;
+  contested.act(o, {R::Goalkeeper, R::Wingback, R::Fullback});
+  REQUIRE(contested.targets()[0]);
+  CHECK(contested.targets()[0]->x == Approx(-0.70));  // it keeps its line
+}
