@@ -22,28 +22,87 @@ struct Served {
   sim::MatchResult result;
   net::NetCounters counters;
   std::string log;
+  int lost = 0, doubled = 0, swapped = 0;  // by the relays
+};
+
+// Forwards datagrams from a port of its own to `to`, losing every 37th, sending every 23rd
+// twice and swapping every 41st with the one after it.
+class LossyRelay {
+ public:
+  explicit LossyRelay(net::Endpoint to)
+      : in_(net::UdpSocket::listen(loopback(0), "relay")), to_(to) {
+    thread_ = std::thread([this] { run(); });
+  }
+  ~LossyRelay() {
+    stop_ = true;
+    thread_.join();
+  }
+  net::Endpoint endpoint() const { return in_.local(); }
+  int lost = 0, doubled = 0, swapped = 0;
+
+ private:
+  void run() {
+    const net::UdpSocket out = net::UdpSocket::sender();
+    std::optional<std::string> held;
+    int n = 0;
+    while (!stop_) {
+      if (net::waitReadable({&in_}, 0.01).empty()) continue;
+      while (auto d = in_.receive()) {
+        ++n;
+        if (n % 37 == 0) {
+          ++lost;
+          continue;
+        }
+        if (n % 41 == 0 && !held) {
+          held = *d;
+          ++swapped;
+          continue;
+        }
+        out.sendTo(to_, *d);
+        if (n % 23 == 0) {
+          out.sendTo(to_, *d);
+          ++doubled;
+        }
+        if (held) out.sendTo(to_, *held);
+        held.reset();
+      }
+    }
+  }
+  net::UdpSocket in_;
+  net::Endpoint to_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
 };
 
 // A short served game: blue is `vsss play --policy bt` in a thread, yellow is fsm in-process.
-// `before` may send datagrams to the hub before the game starts.
-Served serveShortGame(const std::function<void(const net::Hub&)>& before) {
+// `before` may send datagrams to the hub before the game starts; with `lossy`, every datagram
+// between the two goes through a LossyRelay.
+Served serveShortGame(const std::function<void(const net::Hub&)>& before, bool lossy = false) {
+  net::PlayOptions p;
+  p.team = sim::Team::Blue;
+  p.vision = loopback(freePort());
+  p.referee = loopback(freePort());
+  p.idle_exit = 30;
+  std::optional<LossyRelay> vision, referee, commands, placements;
+  if (lossy) {
+    vision.emplace(p.vision);
+    referee.emplace(p.referee);
+  }
   net::ServeOptions o;
   o.commands = loopback(0);
   o.placements = loopback(0);
-  o.vision[0] = loopback(freePort());
-  o.referee[0] = loopback(freePort());
+  o.vision[0] = lossy ? vision->endpoint() : p.vision;
+  o.referee[0] = lossy ? referee->endpoint() : p.referee;
   o.frame_timeout = 10.0;  // generous under load: a timeout would change the game
   o.placement_timeout = 10.0;
   std::ostringstream log;
   net::Hub hub(o, {true, false}, {}, log);
-
-  net::PlayOptions p;
-  p.team = sim::Team::Blue;
-  p.vision = o.vision[0];
-  p.referee = o.referee[0];
-  p.commands = hub.commandsEndpoint();
-  p.placements = hub.placementsEndpoint();
-  p.idle_exit = 30;
+  if (lossy) {
+    commands.emplace(hub.commandsEndpoint());
+    placements.emplace(hub.placementsEndpoint());
+  }
+  p.commands = lossy ? commands->endpoint() : hub.commandsEndpoint();
+  p.placements = lossy ? placements->endpoint() : hub.placementsEndpoint();
   std::ostringstream client_log;
   net::PlayClient client(p, app::makePolicy("bt"), client_log);
   before(hub);
@@ -58,7 +117,15 @@ Served serveShortGame(const std::function<void(const net::Hub&)>& before) {
                    app::makePolicy("fsm"));
   const net::ServeRun run = net::serveMatch(match, hub);
   player.join();
-  return {run.result, hub.counters(), log.str()};
+  Served out{run.result, hub.counters(), log.str()};
+  if (lossy) {
+    for (auto* r : {&*vision, &*referee, &*commands, &*placements}) {
+      out.lost += r->lost;
+      out.doubled += r->doubled;
+      out.swapped += r->swapped;
+    }
+  }
+  return out;
 }
 
 std::string packetWith(std::uint32_t id, sim::Team team, double left, double right) {
@@ -110,6 +177,19 @@ TEST_CASE(
   CHECK(dirty.log.find("not a FIRASim Packet") != std::string::npos);
   CHECK(dirty.log.find("the yellow team is not remote") != std::string::npos);
   CHECK(dirty.log.find("not a VSSRef_Placement") != std::string::npos);
+}
+
+TEST_CASE("serve: lost, doubled and reordered datagrams cost time, not the game") {
+  const Served clean = serveShortGame([](const net::Hub&) {});
+  const Served lossy = serveShortGame([](const net::Hub&) {}, true);
+  REQUIRE(lossy.result.finished);
+  CHECK(lossy.lost > 20);
+  CHECK(lossy.doubled > 20);
+  CHECK(lossy.swapped > 20);
+  CHECK(lossy.result.final_hash == clean.result.final_hash);
+  CHECK(lossy.result.score == clean.result.score);
+  CHECK(lossy.counters.team[0].frame_timeouts == 0);
+  CHECK(lossy.counters.team[0].resends > 10);
 }
 
 namespace {
