@@ -116,7 +116,7 @@ TEST_CASE("wire: a referee command with its lockstep tag comes back whole") {
   CHECK(back->tag->placement->ball == sim::Vec2{-0.375, -0.4});
 }
 
-TEST_CASE("wire: a league referee's plain command has no tag; bad bytes are refused") {
+TEST_CASE("wire: a league referee's plain command has no tag, and bad bytes are refused") {
   net::RefereeMessage plain;
   plain.command = {sim::Foul::Kickoff, sim::Team::Blue, sim::Quadrant::None, sim::Half::First, 0};
   const std::string bytes = net::encodeReferee(plain, {});
