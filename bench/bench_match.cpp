@@ -5,14 +5,16 @@
 //
 // The profile times 1 tick in kSampleStride of a real game through Match's TickProbe; the other
 // ticks read no clock, so the profiled game runs at the speed of an unprofiled one (both are
-// played, interleaved, and their speeds printed side by side), and it is the same game: its
-// final hash is checked against the unprofiled one's. One clock read's own cost is measured
-// and taken off every timed interval.
+// played, interleaved, and their CPU time per tick printed side by side), and it is the same
+// game: its final hash is checked against the unprofiled one's. A sampled tick whose wall time
+// exceeds the thread's CPU time was preempted (a busy machine) and is left out; one clock read's
+// own cost is measured and taken off every timed interval.
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -31,6 +33,17 @@ using namespace vsss;
 
 double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+double wallSeconds() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+// CPU time of this thread (s): a sampled tick whose wall time exceeds it was preempted.
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 std::unique_ptr<strategy::Coach> coach(const std::string& name) {
@@ -142,9 +155,8 @@ class PhaseClock : public sim::TickProbe {
     // One clock read's cost: the least of many back-to-back pairs.
     double least = 1e9;
     for (int k = 0; k < 2000; ++k) {
-      const auto a = Clock::now();
-      const auto b = Clock::now();
-      least = std::min(least, std::chrono::duration<double>(b - a).count());
+      const double a = wallSeconds();
+      least = std::min(least, wallSeconds() - a);
     }
     read_cost_ = least;
   }
@@ -166,37 +178,53 @@ class PhaseClock : public sim::TickProbe {
         to(kRecording);
         break;
       case sim::TickPhase::Done:
-        if (sampling_) {
-          to(kBuckets);
-          ++samples_;
-        }
+        if (sampling_) finishTick();
         sampling_ = ++ticks_ % kSampleStride == 0;
-        current_ = kBuckets;
         break;
     }
   }
-  // Starts bucket b now (sampled ticks only); kBuckets: nothing.
+  // Starts bucket b now (sampled ticks only).
   void to(int b) {
     if (!sampling_) return;
-    const auto now = Clock::now();
-    if (current_ != kBuckets) {
-      seconds_[current_] +=
-          std::max(0.0, std::chrono::duration<double>(now - last_).count() - read_cost_);
+    if (current_ == kBuckets) {  // the tick's first interval
+      cpu_start_ = cpuSeconds();
+      tick_ = {};
+      last_ = first_ = wallSeconds();
+    } else {
+      const double now = wallSeconds();
+      tick_[current_] += std::max(0.0, now - last_ - read_cost_);
+      last_ = now;
     }
     current_ = b;
-    last_ = now;
   }
   double secondsPerTick(int b) const { return samples_ ? seconds_[b] / samples_ : 0.0; }
   std::int64_t samples() const { return samples_; }
+  std::int64_t dropped() const { return dropped_; }
   double readCost() const { return read_cost_; }
 
  private:
+  // Keeps the tick unless it was preempted: then its wall time exceeds its CPU time (whose two
+  // reads enclose the wall clock's, so an undisturbed tick has less wall than CPU time).
+  void finishTick() {
+    const double now = wallSeconds();
+    tick_[current_] += std::max(0.0, now - last_ - read_cost_);
+    const double cpu = cpuSeconds() - cpu_start_;
+    current_ = kBuckets;
+    if (now - first_ > cpu + 1e-6) {
+      ++dropped_;
+      return;
+    }
+    for (int b = 0; b < kBuckets; ++b) seconds_[b] += tick_[b];
+    ++samples_;
+  }
   std::array<double, kBuckets> seconds_{};
-  Clock::time_point last_;
+  std::array<double, kBuckets> tick_{};
+  double first_ = 0.0, last_ = 0.0, cpu_start_ = 0.0;
   int current_ = kBuckets;
   bool sampling_ = false;
   std::int64_t ticks_ = 0;
   std::int64_t samples_ = 0;
+  std::int64_t dropped_ = 0;
   double read_cost_ = 0.0;
 };
 
@@ -245,39 +273,39 @@ double controllerSecondsPerCall(const std::vector<std::pair<sim::RobotState, dou
   strategy::DiffDriveController drive{strategy::DriveGains{}};
   double sink = 0.0;
   const int repeats = 20;
-  const auto start = Clock::now();
+  const double start = cpuSeconds();
   for (int r = 0; r < repeats; ++r) {
     for (const auto& [robot, heading] : robots) {
       const sim::WheelCommand w = drive.followHeading(robot, heading, 1.0, model);
       sink += w.left - w.right;
     }
   }
-  const double wall = seconds(start);
+  const double wall = cpuSeconds() - start;
   if (sink == 12345.678) std::printf(" ");  // keeps the loop from being optimised away
   return wall / (repeats * static_cast<double>(robots.size()));
 }
 
 void profileGames(int games) {
   PhaseClock clock;
-  double plain_wall = 0.0, profiled_wall = 0.0;
+  double plain_wall = 0.0, profiled_wall = 0.0;  // CPU s
   std::int64_t ticks = 0;
   bool same = true;
   std::vector<std::pair<sim::RobotState, double>> robots;
   std::int64_t robot_ticks = 0;
   for (int g = 0; g < games; ++g) {
     sim::Match plain(gameConfig(100 + g), team("bt"), team("fsm"));
-    auto start = Clock::now();
+    double start = cpuSeconds();
     const sim::MatchResult a = plain.run();
-    plain_wall += seconds(start);
+    plain_wall += cpuSeconds() - start;
 
     auto blue = std::make_unique<ProfiledTeam>("bt", clock);
     auto yellow = std::make_unique<ProfiledTeam>("fsm", clock);
     ProfiledTeam& b = *blue;
     sim::Match profiled(gameConfig(100 + g), std::move(blue), std::move(yellow));
     profiled.setProbe(&clock);
-    start = Clock::now();
+    start = cpuSeconds();
     const sim::MatchResult p = profiled.run();
-    profiled_wall += seconds(start);
+    profiled_wall += cpuSeconds() - start;
     same = same && p.final_hash == a.final_hash && p.ticks == a.ticks;
     ticks += a.ticks;
     robots.insert(robots.end(), b.robots.begin(), b.robots.end());
@@ -290,13 +318,14 @@ void profileGames(int games) {
                                 std::max<double>(1.0, static_cast<double>(robot_ticks));
   const double controller = controllerSecondsPerCall(robots) * calls_per_tick;
   std::printf(
-      "per-tick profile of bt vs fsm (%d games, %lld of %lld ticks timed, 1 in %d; clock "
-      "read %.0f ns, taken off):\n",
+      "per-tick profile of bt vs fsm (%d games, %lld of %lld ticks timed, 1 in %d, %lld more "
+      "left out as preempted; clock read %.0f ns, taken off):\n",
       games, static_cast<long long>(clock.samples()), static_cast<long long>(ticks), kSampleStride,
-      clock.readCost() * 1e9);
-  std::printf("  unprofiled %.2f us/tick, profiled %.2f us/tick (%+.1f %%), same games: %s\n",
-              tick_plain * 1e6, tick_profiled * 1e6, 100.0 * (tick_profiled / tick_plain - 1.0),
-              same ? "yes" : "NO");
+      static_cast<long long>(clock.dropped()), clock.readCost() * 1e9);
+  std::printf(
+      "  CPU time: unprofiled %.2f us/tick, profiled %.2f us/tick (%+.1f %%), same games: %s\n",
+      tick_plain * 1e6, tick_profiled * 1e6, 100.0 * (tick_profiled / tick_plain - 1.0),
+      same ? "yes" : "NO");
   double total = 0.0;
   for (int b = 0; b < kBuckets; ++b) total += clock.secondsPerTick(b);
   for (int b = 0; b < kBuckets; ++b) {
@@ -310,7 +339,7 @@ void profileGames(int games) {
                   controller * 1e9, 100.0 * controller / total);
     }
   }
-  std::printf("  %-40s %7.0f ns/tick (sampled ticks; whole game %.0f ns/tick)\n", "sum",
+  std::printf("  %-40s %7.0f ns/tick (sampled ticks; whole games %.0f ns/tick)\n", "sum",
               total * 1e9, tick_profiled * 1e9);
 }
 

@@ -2,7 +2,7 @@ name: bt_no_self_inflicted_fouls
 description: >
   Two minutes against the FSM team with the automatic referee: the BT team concedes no penalty
   (two defenders in its own area) and no goal kick (two attackers in theirs).
-seed: 16
+seed: 17
 time_limit: 120
 teams:
   blue: {policy: bt}

@@ -2,7 +2,7 @@ name: fsm_no_self_inflicted_fouls
 description: >
   Two minutes against the BT team with the automatic referee: the FSM team concedes no penalty
   (two defenders in its own area) and no goal kick (two attackers in theirs).
-seed: 16
+seed: 17
 time_limit: 120
 teams:
   blue: {policy: fsm}
