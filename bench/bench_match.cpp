@@ -6,9 +6,9 @@
 // The profile times 1 tick in kSampleStride of a real game through Match's TickProbe; the other
 // ticks read no clock, so the profiled game runs at the speed of an unprofiled one (both are
 // played, interleaved, and their CPU time per tick printed side by side), and it is the same
-// game: its final hash is checked against the unprofiled one's. A sampled tick whose wall time
-// exceeds the thread's CPU time was preempted (a busy machine) and is left out; one clock read's
-// own cost is measured and taken off every timed interval.
+// game: its final hash is checked against the unprofiled one's. A sampled tick longer than half
+// a millisecond was preempted (a busy machine) and is left out; one clock read's own cost is
+// measured and taken off every timed interval.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -39,7 +39,7 @@ double wallSeconds() {
   return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
 }
 
-// CPU time of this thread (s): a sampled tick whose wall time exceeds it was preempted.
+// CPU time of this thread (s), for whole games.
 double cpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
@@ -187,7 +187,6 @@ class PhaseClock : public sim::TickProbe {
   void to(int b) {
     if (!sampling_) return;
     if (current_ == kBuckets) {  // the tick's first interval
-      cpu_start_ = cpuSeconds();
       tick_ = {};
       last_ = first_ = wallSeconds();
     } else {
@@ -203,14 +202,14 @@ class PhaseClock : public sim::TickProbe {
   double readCost() const { return read_cost_; }
 
  private:
-  // Keeps the tick unless it was preempted: then its wall time exceeds its CPU time (whose two
-  // reads enclose the wall clock's, so an undisturbed tick has less wall than CPU time).
+  // Keeps the tick unless it was preempted. A tick costs tens of microseconds; a time slice
+  // lost to another process costs a millisecond or more. (Reading the thread's CPU-time clock
+  // instead is a system call, which itself slows the ticks it brackets.)
   void finishTick() {
     const double now = wallSeconds();
     tick_[current_] += std::max(0.0, now - last_ - read_cost_);
-    const double cpu = cpuSeconds() - cpu_start_;
     current_ = kBuckets;
-    if (now - first_ > cpu + 1e-6) {
+    if (now - first_ > kPreempted) {
       ++dropped_;
       return;
     }
@@ -219,7 +218,8 @@ class PhaseClock : public sim::TickProbe {
   }
   std::array<double, kBuckets> seconds_{};
   std::array<double, kBuckets> tick_{};
-  double first_ = 0.0, last_ = 0.0, cpu_start_ = 0.0;
+  static constexpr double kPreempted = 500e-6;  // s
+  double first_ = 0.0, last_ = 0.0;
   int current_ = kBuckets;
   bool sampling_ = false;
   std::int64_t ticks_ = 0;

@@ -12,10 +12,12 @@
 // here (the class's own declaration, no copy of Box2D) makes every timer a no-op reading no
 // clock. vsss_sim links this file as a whole archive (sim/CMakeLists.txt), so every executable
 // that links vsss_sim carries and exports the definitions even though no code of ours calls
-// them; a plain archive member nobody references would be dropped by the linker.
+// them; a plain archive member nobody references would be dropped by the linker. To check a
+// binary: `LD_DEBUG=bindings build/release/bench/bench_sim 1 1 2>&1 | grep b2Timer` shows
+// libbox2d.so's references bound to the executable (`nm -D --defined-only` lists the three).
 // Strictly, two definitions of one member break C++'s one-definition rule; the ELF platform
-// defines the outcome (the executable's wins everywhere), and it is the only way to change a
-// shared library's behaviour without rebuilding it.
+// defines the outcome (the executable's wins everywhere), and it changes the shared library
+// without rebuilding, patching or preloading anything.
 //
 // setBox2dProfiler(true) forwards to Box2D's own definitions again (found with
 // dlsym(RTLD_NEXT)) so that bench_sim and the tests can compare both ways in one binary.
