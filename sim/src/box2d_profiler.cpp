@@ -16,8 +16,8 @@
 // binary: `LD_DEBUG=bindings build/release/bench/bench_sim 1 1 2>&1 | grep b2Timer` shows
 // libbox2d.so's references bound to the executable (`nm -D --defined-only` lists the three).
 // Strictly, two definitions of one member break C++'s one-definition rule; the ELF platform
-// defines the outcome (the executable's wins everywhere), and it changes the shared library
-// without rebuilding, patching or preloading anything.
+// defines the outcome (the executable's wins everywhere), and it changes the shared library's
+// behaviour without rebuilding, patching or preloading anything.
 //
 // setBox2dProfiler(true) forwards to Box2D's own definitions again (found with
 // dlsym(RTLD_NEXT)) so that bench_sim and the tests can compare both ways in one binary.
