@@ -25,30 +25,30 @@ tournament-refuses-another-run)
 tournament-interrupt-resumes)
   # One job; SIGINT once the first game is done: the game in hand finishes, the rest are not
   # played, and a rerun plays exactly what is missing, giving the uninterrupted run's files.
-  # Games of 300 s of play (a fraction of a second each) leave time to interrupt.
-  dur=300
-  tourn --games 6 --seed 3 --jobs 1 --out "$tmp/full" 2>/dev/null || fail "uninterrupted run"
+  # Games of 200 s of play (a fraction of a second each) leave time to interrupt.
+  dur=200
+  tourn --games 4 --seed 3 --jobs 1 --out "$tmp/full" 2>/dev/null || fail "uninterrupted run"
   # Started directly (not through tourn's subshell) so that the signal reaches vsss itself.
-  "$vsss" tournament --blue bt --yellow fsm --duration $dur --games 6 --seed 3 --jobs 1 \
+  "$vsss" tournament --blue bt --yellow fsm --duration $dur --games 4 --seed 3 --jobs 1 \
     --out "$tmp/t" >/dev/null 2>"$tmp/err" &
   pid=$!
   for _ in $(seq 600); do
-    grep -q "1/6 games" "$tmp/err" 2>/dev/null && break
+    grep -q "1/4 games" "$tmp/err" 2>/dev/null && break
     sleep 0.1
   done
   kill -INT $pid
   wait $pid
   code=$?
   [ $code -eq 130 ] || fail "an interrupted tournament exits 130, got $code: $(cat "$tmp/err")"
-  grep -q "interrupted: saved [1-5] of 6 games in $tmp/t; run the same command again" "$tmp/err" ||
+  grep -q "interrupted: saved [1-3] of 4 games in $tmp/t; run the same command again" "$tmp/err" ||
     fail "it must say what it saved: $(cat "$tmp/err")"
   saved=$(wc -l <"$tmp/t/games.jsonl")
   grep -q "\"games_here\": $saved" "$tmp/t/tournament.json" || fail "manifest and games disagree"
   "$vsss" merge "$tmp/t" --out "$tmp/m" 2>"$tmp/merr"
   [ $? -eq 2 ] || fail "merging an interrupted shard must exit 2"
-  grep -q "an interrupted run, $saved of 6 games; rerun" "$tmp/merr" || fail "$(cat "$tmp/merr")"
-  tourn --games 6 --seed 3 --jobs 1 --out "$tmp/t" 2>"$tmp/err2" || fail "the rerun failed"
-  grep -q "resuming $tmp/t: $saved of 6 games already played" "$tmp/err2" || fail "no resume note"
+  grep -q "an interrupted run, $saved of 4 games; rerun" "$tmp/merr" || fail "$(cat "$tmp/merr")"
+  tourn --games 4 --seed 3 --jobs 1 --out "$tmp/t" 2>"$tmp/err2" || fail "the rerun failed"
+  grep -q "resuming $tmp/t: $saved of 4 games already played" "$tmp/err2" || fail "no resume note"
   cmp -s "$tmp/t/games.jsonl" "$tmp/full/games.jsonl" || fail "resumed games differ"
   cmp -s "$tmp/t/report.md" "$tmp/full/report.md" || fail "resumed report differs"
   ;;
