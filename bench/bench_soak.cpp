@@ -99,7 +99,10 @@ int main(int argc, char** argv) {
       std::int64_t t = 0;
       auto why = soak(s, i, t);
       ticks += t;
-      ++games;
+      if (++games % 100 == 0) {  // progress for long soaks
+        std::fprintf(stderr, "soak: %d games, %lld ticks checked\n", games.load(),
+                     static_cast<long long>(ticks.load()));
+      }
       if (why) {
         const std::lock_guard lock(mutex);
         if (!broken) broken = why;

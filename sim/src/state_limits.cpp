@@ -37,6 +37,12 @@ std::optional<std::string> checkSpeed(Vec2 v, double limit, std::string_view bod
 
 }  // namespace
 
+void requirePossiblePlacement(const Placement& p, const FieldModel& field) {
+  if (auto why = checkPlacementLimits(p, field)) {
+    throw PlacementError("impossible placement: " + *why);
+  }
+}
+
 std::string robotName(Team team, int id) {
   return std::string(toString(team)) + " robot " + std::to_string(id);
 }

@@ -351,8 +351,7 @@ std::optional<std::string> World::checkPlacement(const Placement& p) const {
 }
 
 void World::place(const Placement& p) {
-  if (auto why = checkPlacementLimits(p, impl_->field))
-    throw PlacementError("impossible placement: " + *why);
+  requirePossiblePlacement(p, impl_->field);  // the world's boundary: state_limits.h
   if (auto why = impl_->check(p)) throw PlacementError("impossible placement: " + *why);
   impl_->applyPlacement(p);
   impl_->readState();

@@ -47,6 +47,9 @@ std::optional<std::string> checkWorldState(const WorldState& state, const FieldM
 // The bodies a placement moves: placed poses and the placed ball's position and velocity.
 std::optional<std::string> checkPlacementLimits(const Placement& p, const FieldModel& field);
 
+// Throws PlacementError("impossible placement: " + why) when checkPlacementLimits refuses `p`.
+void requirePossiblePlacement(const Placement& p, const FieldModel& field);
+
 // "blue robot 2"
 std::string robotName(Team team, int id);
 
