@@ -18,7 +18,9 @@ constexpr const char* kUsage =
     "usage: vsss bt validate TREE.xml [--enum NAME=a,b]...\n"
     "       vsss bt run TREE.xml --ticks N [--mock ID=STATUSES]... [--set KEY=VALUE]...\n"
     "                            [--dt-ms MS] [--enum NAME=a,b]... [--btlog FILE.btlog]\n"
-    "  (vsss bt validate --help, vsss bt run --help for the options)\n";
+    "                            [--tick-mode exactly-once|once|while-running]\n"
+    "       vsss bt model [--coach] [--builtins]\n"
+    "  (vsss bt validate --help, vsss bt run --help, vsss bt model --help for the options)\n";
 
 // Every value of a repeatable option, in command-line order.
 std::vector<std::string> all(const cxxopts::ParseResult& result, const std::string& name) {
@@ -114,7 +116,11 @@ int run(int argc, char** argv) {
       cxxopts::value<std::string>())("set", "KEY=VALUE: a root blackboard value before tick 1",
                                      cxxopts::value<std::string>())(
       "dt-ms", "simulated time per tick, ms", cxxopts::value<double>()->default_value("10"))(
-      "btlog", "also write a Groot2 log (.btlog)", cxxopts::value<std::string>());
+      "btlog", "also write a Groot2 log (.btlog)", cxxopts::value<std::string>())(
+      "tick-mode",
+      "how each tick runs the tree, as BehaviorTree.CPP's tickExactlyOnce, tickOnce or "
+      "tickWhileRunning: exactly-once, once, while-running",
+      cxxopts::value<std::string>()->default_value("exactly-once"));
   cxxopts::ParseResult result;
   if (parseOrHelp(options, argc, argv, result)) return kExitOk;
   const std::string file = treeFile(result);
@@ -123,6 +129,12 @@ int run(int argc, char** argv) {
   if (ticks < 0) throw UsageError("--ticks must be >= 0");
   const double dt = result["dt-ms"].as<double>();
   if (!(dt >= 0.0)) throw UsageError("--dt-ms must be >= 0");
+  const std::string mode_text = result["tick-mode"].as<std::string>();
+  const std::optional<bt::TickMode> mode = bt::parseTickMode(mode_text);
+  if (!mode) {
+    throw UsageError("--tick-mode '" + mode_text +
+                     "': expected exactly-once, once or while-running");
+  }
 
   bt::Factory factory;
   registerCoach(factory, result);
@@ -148,7 +160,7 @@ int run(int argc, char** argv) {
   std::optional<bt::FileLogger2> log;
   if (result.count("btlog") != 0) log.emplace(tree, result["btlog"].as<std::string>());
   try {
-    bt::runTraced(tree, ticks, dt, std::cout);
+    bt::runTraced(tree, ticks, dt, std::cout, *mode);
   } catch (const bt::TreeError& e) {
     if (e.detail().find("has no implementation") == std::string::npos) throw;
     throw UsageError(std::string(e.what()) + "; give it a --mock ID=STATUSES");
@@ -156,11 +168,27 @@ int run(int argc, char** argv) {
   return kExitOk;
 }
 
+// Prints the <TreeNodesModel> of the registered nodes, as BehaviorTree.CPP's
+// writeTreeNodesModelXML does, for Groot2 (and for coach.xml, which carries it).
+int model(int argc, char** argv) {
+  cxxopts::Options options("vsss bt model",
+                           "Prints the Groot2 <TreeNodesModel> of the registered nodes: ports, "
+                           "types, defaults and descriptions.");
+  options.add_options()("coach", "the soccer coach's nodes (strategy/trees/coach.xml)")(
+      "builtins", "also the engine's built-in nodes");
+  cxxopts::ParseResult result;
+  if (parseOrHelp(options, argc, argv, result)) return kExitOk;
+  bt::Factory factory;
+  registerCoach(factory, result);
+  std::cout << factory.writeTreeNodesModel(result.count("builtins") != 0);
+  return kExitOk;
+}
+
 }  // namespace
 
 int runBt(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "vsss bt: error: expected 'validate' or 'run'\n" << kUsage;
+    std::cerr << "vsss bt: error: expected 'validate', 'run' or 'model'\n" << kUsage;
     return kExitBadInput;
   }
   const std::string_view word = argv[1];
@@ -171,6 +199,7 @@ int runBt(int argc, char** argv) {
   if (word == "validate")
     return guarded("bt validate", [&] { return validate(argc - 1, argv + 1); });
   if (word == "run") return guarded("bt run", [&] { return run(argc - 1, argv + 1); });
+  if (word == "model") return guarded("bt model", [&] { return model(argc - 1, argv + 1); });
   std::cerr << "vsss bt: error: unknown command '" << word << "'\n" << kUsage;
   return kExitBadInput;
 }

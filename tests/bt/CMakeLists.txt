@@ -1,6 +1,7 @@
 vsss_test(test_bt LABEL bt
   SOURCES
     test_blackboard.cpp
+    test_btcpp_traces.cpp
     test_decorators.cpp
     test_factory.cpp
     test_fallback.cpp
@@ -17,6 +18,7 @@ vsss_test(test_bt LABEL bt
     test_threads.cpp
     test_tree.cpp
     test_value.cpp
+    test_yield.cpp
   LIBS vsss_bt Threads::Threads)
 
 # End-to-end: the `vsss bt` command, its output format and exit codes.
@@ -48,3 +50,6 @@ if(TARGET vsss)
   bt_cli_test("run exits 2 without --ticks" 2 - bt run ${data}/cli/sequence.xml)
   bt_cli_test("help exits 0" 0 - bt run --help)
 endif()
+
+# coach.xml's <TreeNodesModel> against the coach's registered nodes (needs the team library).
+vsss_test(test_bt_coach_model LABEL bt SOURCES test_coach_model.cpp LIBS vsss_strategy)

@@ -21,40 +21,65 @@ TEST_CASE("ForceSuccess and ForceFailure override a completed child only") {
   CHECK(no.tick() == Status::Failure);
 }
 
-TEST_CASE("Repeat ticks a succeeding child num_cycles times within one tick") {
+TEST_CASE("Repeat yields RUNNING after a child that succeeds at once, while cycles remain") {
   Factory f = withMocks({{"A", "S"}});
   Tree tree = f.createTreeFromText(wrap("<Repeat num_cycles=\"3\"><A/></Repeat>"));
-  CHECK(tree.tick() == Status::Success);
+  CHECK(tree.tick() == Status::Running);
+  CHECK(mock(tree, "A").ticks() == 1);
+  CHECK(tree.tick() == Status::Running);
+  CHECK(tree.tick() == Status::Success);  // the last cycle does not yield
+  CHECK(mock(tree, "A").ticks() == 3);
+}
+
+TEST_CASE("Repeat under tickOnce runs every cycle in one call") {
+  Factory f = withMocks({{"A", "S"}});
+  Tree tree = f.createTreeFromText(wrap("<Repeat num_cycles=\"3\"><A/></Repeat>"));
+  CHECK(tree.tick(0.0, TickMode::Once) == Status::Success);
   CHECK(mock(tree, "A").ticks() == 3);
 }
 
 TEST_CASE("Repeat stops at the first failure") {
   Factory f = withMocks({{"A", "S,F,S"}});
   Tree tree = f.createTreeFromText(wrap("<Repeat num_cycles=\"3\"><A/></Repeat>"));
+  CHECK(tree.tick() == Status::Running);
   CHECK(tree.tick() == Status::Failure);
   CHECK(mock(tree, "A").ticks() == 2);
 }
 
-TEST_CASE("Repeat keeps its count across ticks while the child runs") {
+TEST_CASE("Repeat does not yield after a child that was RUNNING: it ticks it again at once") {
   Factory f = withMocks({{"A", "R,S"}});
   Tree tree = f.createTreeFromText(wrap("<Repeat num_cycles=\"2\"><A/></Repeat>"));
   CHECK(tree.tick() == Status::Running);
-  CHECK(tree.tick() == Status::Success);
+  CHECK(tree.tick() == Status::Success);  // S after R, then S from IDLE: the last cycle
   CHECK(mock(tree, "A").ticks() == 3);
 }
 
-TEST_CASE("Repeat with num_cycles -1 yields RUNNING after each cycle") {
-  Factory f = withMocks({{"A", "S"}});
+TEST_CASE("Repeat with num_cycles -1 yields after each immediate success, not after a running one") {
+  Factory f = withMocks({{"A", "S"}, {"B", "R,S"}});
   Tree tree = f.createTreeFromText(wrap("<Repeat num_cycles=\"-1\"><A/></Repeat>"));
   for (int i = 0; i < 4; ++i) CHECK(tree.tick() == Status::Running);
   CHECK(mock(tree, "A").ticks() == 4);
+  Tree b = f.createTreeFromText(wrap("<Repeat num_cycles=\"-1\"><B/></Repeat>"));
+  CHECK(b.tick() == Status::Running);  // R
+  CHECK(b.tick() == Status::Running);  // S after R (no yield), S from IDLE (yield)
+  CHECK(mock(b, "B").ticks() == 3);
+}
+
+TEST_CASE("Repeat num_cycles 2147483647 costs two child ticks per tick, and tickOnce is bounded") {
+  Factory f;
+  const std::string xml = wrap("<Repeat num_cycles=\"2147483647\"><AlwaysSuccess/></Repeat>");
+  Tree tree = f.createTreeFromText(xml);
+  CHECK(tree.tick() == Status::Running);
+  Tree once = f.createTreeFromText(xml);
+  CHECK_THROWS_WITH(once.tick(0.0, TickMode::Once),
+                    Catch::Contains("still RUNNING after 100000 root ticks in one call"));
 }
 
 TEST_CASE("Repeat reads num_cycles from the blackboard") {
   Factory f = withMocks({{"A", "S"}});
   Tree tree = f.createTreeFromText(wrap("<Repeat num_cycles=\"{n}\"><A/></Repeat>"));
   tree.blackboard().set("n", 5);
-  CHECK(tree.tick() == Status::Success);
+  CHECK(tree.tick(0.0, TickMode::Once) == Status::Success);
   CHECK(mock(tree, "A").ticks() == 5);
 }
 
@@ -62,22 +87,24 @@ TEST_CASE("RetryUntilSuccessful retries a failing child up to num_attempts times
   Factory f = withMocks({{"A", "F,F,S"}, {"B", "F"}});
   Tree ok = f.createTreeFromText(
       wrap("<RetryUntilSuccessful num_attempts=\"3\"><A/></RetryUntilSuccessful>"));
+  CHECK(ok.tick() == Status::Running);  // an immediate failure yields while attempts remain
+  CHECK(ok.tick() == Status::Running);
   CHECK(ok.tick() == Status::Success);
   CHECK(mock(ok, "A").ticks() == 3);
   Factory g = withMocks({{"B", "F"}});
   Tree ko = g.createTreeFromText(
       wrap("<RetryUntilSuccessful num_attempts=\"3\"><B/></RetryUntilSuccessful>"));
-  CHECK(ko.tick() == Status::Failure);
+  CHECK(ko.tick(0.0, TickMode::Once) == Status::Failure);
   CHECK(mock(ko, "B").ticks() == 3);
 }
 
-TEST_CASE("RetryUntilSuccessful with num_attempts -1 yields RUNNING after each failure") {
-  Factory f = withMocks({{"A", "F,F,S"}});
+TEST_CASE("RetryUntilSuccessful with -1 retries a child that failed after RUNNING in the same tick") {
+  Factory f = withMocks({{"A", "R,F,S"}});
   Tree tree = f.createTreeFromText(
       wrap("<RetryUntilSuccessful num_attempts=\"-1\"><A/></RetryUntilSuccessful>"));
   CHECK(tree.tick() == Status::Running);
-  CHECK(tree.tick() == Status::Running);
-  CHECK(tree.tick() == Status::Success);
+  CHECK(tree.tick() == Status::Success);  // F after R: no yield, ticked again: S
+  CHECK(mock(tree, "A").ticks() == 3);
 }
 
 TEST_CASE("KeepRunningUntilFailure runs while the child succeeds and fails with it") {

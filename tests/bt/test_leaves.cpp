@@ -22,12 +22,36 @@ TEST_CASE("AlwaysSuccess and AlwaysFailure return their status") {
 }
 
 TEST_CASE("SetBlackboard converts its literal to the type of the entry it writes") {
-  Factory f = coachFactory();
-  Tree tree =
-      f.createTreeFromText(wrap("<SetBlackboard output_key=\"team_state\" value=\"defending\"/>"));
-  tree.blackboard().set("team_state", TeamState::attacking);
+  Factory f;
+  Tree tree = f.createTreeFromText(wrap("<SetBlackboard output_key=\"n\" value=\"7\"/>"));
+  tree.blackboard().set("n", 1);
   CHECK(tree.tick() == Status::Success);
-  CHECK(tree.blackboard().get<TeamState>("team_state") == TeamState::defending);
+  CHECK(tree.blackboard().get<int>("n") == 7);
+}
+
+TEST_CASE("SetBlackboard refuses a literal into an enum entry, as BehaviorTree.CPP does") {
+  Factory f = coachFactory();
+  Tree tree = f.createTreeFromText(
+      wrap("<SetBlackboard output_key=\"team_state\" value=\"defending\"/>"), "c.xml");
+  tree.blackboard().set("team_state", TeamState::attacking);
+  CHECK_THROWS_WITH(tree.tick(), Catch::StartsWith("c.xml:1: node 'SetBlackboard'") &&
+                                     Catch::Contains("holds an enum (TeamState)") &&
+                                     Catch::Contains("team_state := defending"));
+  // The portable form: a Script.
+  Tree script =
+      f.createTreeFromText(wrap("<Script code=\"team_state := defending\"/>"), "c.xml");
+  script.blackboard().set("team_state", TeamState::attacking);
+  CHECK(script.tick() == Status::Success);
+  CHECK(script.blackboard().get<TeamState>("team_state") == TeamState::defending);
+}
+
+TEST_CASE("SetBlackboard refuses a literal into an entry a Script created") {
+  Factory f;
+  Tree tree = f.createTreeFromText(wrap("<Sequence><Script code=\"flag := true\"/>"
+                                        "<SetBlackboard output_key=\"flag\" value=\"false\"/>"
+                                        "</Sequence>"),
+                                   "s.xml");
+  CHECK_THROWS_WITH(tree.tick(), Catch::Contains("which was created by a script"));
 }
 
 TEST_CASE("SetBlackboard writes a string into a new entry that typed reads convert") {

@@ -41,21 +41,23 @@ TEST_CASE("Sequence starts over from the first child after a failure") {
 }
 
 TEST_CASE("SequenceWithMemory resumes at the failed child on the next tick") {
+  // tickOnce: the yields after A and B (they succeed at once) re-tick within the same call.
+  const auto once = [](Tree& t) { return t.tick(0.0, TickMode::Once); };
   Factory f = withMocks({{"A", "S"}, {"B", "F,S"}, {"C", "S"}});
   Tree tree = f.createTreeFromText(wrap("<SequenceWithMemory><A/><B/><C/></SequenceWithMemory>"));
   Trace trace;
   tree.addObserver(trace);
-  CHECK(tree.tick() == Status::Failure);
+  CHECK(once(tree) == Status::Failure);
   // The failed child is reset to IDLE, the earlier one keeps its SUCCESS.
   CHECK(trace.take() == Lines{"SequenceWithMemory IDLE RUNNING", "A IDLE SUCCESS", "B IDLE FAILURE",
                               "B FAILURE IDLE", "SequenceWithMemory RUNNING FAILURE",
                               "SequenceWithMemory FAILURE IDLE"});
-  CHECK(tree.tick() == Status::Success);
+  CHECK(once(tree) == Status::Success);
   CHECK(mock(tree, "A").ticks() == 1);
   CHECK(mock(tree, "B").ticks() == 2);
   CHECK(mock(tree, "C").ticks() == 1);
   // After a success it starts over.
-  CHECK(tree.tick() == Status::Success);
+  CHECK(once(tree) == Status::Success);
   CHECK(mock(tree, "A").ticks() == 2);
 }
 

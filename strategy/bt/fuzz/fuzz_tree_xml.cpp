@@ -28,7 +28,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Tree tree = factory.createMainTree();
     TransitionRecorder recorder(64);
     tree.addObserver(recorder);
+    // Every tick mode: tickOnce and tickWhileRunning are bounded (kMaxRootTicksPerCall).
     for (int i = 0; i < 4; ++i) tree.tick(10.0);
+    tree.tick(10.0, TickMode::Once);
+    tree.tick(10.0, TickMode::WhileRunning);
     (void)tree.dump({true, true});
     (void)tree.activePath();
     (void)writeTreeToXml(tree);

@@ -13,8 +13,10 @@ constexpr Status opposite(Status s) {
 
 // Sequence (Decides = FAILURE) and Fallback (Decides = SUCCESS): ticks the children in order;
 // the first child that returns `Decides` ends it with that status, otherwise it ends with the
-// opposite once every child has; SKIPPED if every child was skipped.
-template <Status Decides>
+// opposite once every child has; SKIPPED if every child was skipped. The Async forms yield: a
+// child that was IDLE and gives the opposite status, when it is not the last, makes the node
+// emit the wake-up signal and return RUNNING (the next child is ticked on the next tick).
+template <Status Decides, bool Async>
 class Chain : public ControlNode {
  public:
   using ControlNode::ControlNode;
@@ -25,15 +27,22 @@ class Chain : public ControlNode {
     if (!isActive(status())) skipped_ = 0;
     setStatus(Status::Running);
     while (current_ < n) {
-      const Status s = children_[current_]->executeTick();
+      TreeNode& child = *children_[current_];
+      const Status before = child.status();
+      const Status s = child.executeTick();
       if (s == Status::Running) return s;
       if (s == Decides) {
         resetChildren();
         current_ = 0;
         return s;
       }
-      if (s == Status::Skipped) ++skipped_;
       ++current_;
+      if (s == Status::Skipped) {
+        ++skipped_;
+      } else if (Async && before == Status::Idle && current_ < n) {
+        emitWakeUpSignal();
+        return Status::Running;
+      }
     }
     const bool all_skipped = skipped_ == n;
     resetChildren();
@@ -51,11 +60,13 @@ class Chain : public ControlNode {
   std::size_t current_ = 0;
   std::size_t skipped_ = 0;
 };
-using Sequence = Chain<Status::Failure>;
-using Fallback = Chain<Status::Success>;
+using Sequence = Chain<Status::Failure, false>;
+using Fallback = Chain<Status::Success, false>;
+using AsyncSequence = Chain<Status::Failure, true>;
+using AsyncFallback = Chain<Status::Success, true>;
 
 // Like Sequence, but a failure keeps the position: the next tick resumes at the failed child.
-// A halt keeps it too (as in BehaviorTree.CPP).
+// A halt keeps it too (as in BehaviorTree.CPP). It yields like AsyncSequence.
 class SequenceWithMemory : public ControlNode {
  public:
   using ControlNode::ControlNode;
@@ -66,14 +77,21 @@ class SequenceWithMemory : public ControlNode {
     if (!isActive(status())) skipped_ = 0;
     setStatus(Status::Running);
     while (current_ < n) {
-      const Status s = children_[current_]->executeTick();
+      TreeNode& child = *children_[current_];
+      const Status before = child.status();
+      const Status s = child.executeTick();
       if (s == Status::Running) return s;
       if (s == Status::Failure) {
         for (std::size_t i = current_; i < n; ++i) haltChild(i);
         return s;
       }
-      if (s == Status::Skipped) ++skipped_;
       ++current_;
+      if (s == Status::Skipped) {
+        ++skipped_;
+      } else if (before == Status::Idle && current_ < n) {
+        emitWakeUpSignal();
+        return Status::Running;
+      }
     }
     const bool all_skipped = skipped_ == n;
     resetChildren();
@@ -208,6 +226,130 @@ class Parallel : public ControlNode {
   std::size_t failures_ = 0;
 };
 
+// Ticks every unfinished child each tick until all have completed (skipped ones are ticked
+// again); then FAILURE if at least max_failures failed (negative counts from the number of
+// children), else SUCCESS.
+class ParallelAll : public ControlNode {
+ public:
+  ParallelAll(const std::string& name, const NodeConfig& config)
+      : ControlNode(name, config), max_failures_(input<int>("max_failures")) {}
+
+  void onLoaded() override {
+    completed_.assign(children_.size(), false);
+    if (port("max_failures")->entry == nullptr) failureThreshold(max_failures_.get());
+  }
+
+ protected:
+  Status tick() override {
+    const std::size_t n = children_.size();
+    const std::size_t need_failures = failureThreshold(max_failures_.get());
+    setStatus(Status::Running);
+    std::size_t skipped = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (completed_[i]) continue;
+      const Status s = children_[i]->executeTick();
+      if (s == Status::Skipped) ++skipped;
+      if (s == Status::Success || s == Status::Failure) {
+        completed_[i] = true;
+        ++done_;
+        if (s == Status::Failure) ++failures_;
+      }
+    }
+    if (skipped == n) return Status::Skipped;
+    if (skipped + done_ < n) return Status::Running;
+    resetChildren();
+    const Status result = failures_ >= need_failures ? Status::Failure : Status::Success;
+    clear();
+    return result;
+  }
+  void halt() override {
+    clear();
+    ControlNode::halt();
+  }
+
+ private:
+  std::size_t failureThreshold(int setting) const {
+    const std::size_t n = children_.size();
+    const std::size_t t = threshold(setting, n);
+    if (t > n) {
+      fail("max_failures " + std::to_string(setting) + " can never be reached with " +
+           std::to_string(n) + " children");
+    }
+    return t;
+  }
+  void clear() {
+    std::fill(completed_.begin(), completed_.end(), false);
+    done_ = 0;
+    failures_ = 0;
+  }
+
+  Input<int> max_failures_;
+  std::vector<bool> completed_;
+  std::size_t done_ = 0;
+  std::size_t failures_ = 0;
+};
+
+// The children but the last are a Sequence (the try block); when one fails, the last child
+// (the catch block) runs until it completes and TryCatch returns FAILURE whatever it returned.
+// With catch_on_halt, halting a running try block ticks the catch block once.
+class TryCatch : public ControlNode {
+ public:
+  TryCatch(const std::string& name, const NodeConfig& config)
+      : ControlNode(name, config), catch_on_halt_(input<bool>("catch_on_halt")) {}
+
+ protected:
+  Status tick() override {
+    const std::size_t tries = children_.size() - 1;
+    if (!isActive(status())) {
+      skipped_ = 0;
+      in_catch_ = false;
+    }
+    setStatus(Status::Running);
+    if (!in_catch_) {
+      while (current_ < tries) {
+        const Status s = children_[current_]->executeTick();
+        if (s == Status::Running) return s;
+        if (s == Status::Failure) {
+          resetChildren();
+          current_ = 0;
+          in_catch_ = true;
+          break;
+        }
+        if (s == Status::Skipped) ++skipped_;
+        ++current_;
+      }
+      if (!in_catch_) {
+        const bool all_skipped = skipped_ == tries;
+        resetChildren();
+        current_ = 0;
+        skipped_ = 0;
+        return all_skipped ? Status::Skipped : Status::Success;
+      }
+    }
+    if (children_.back()->executeTick() == Status::Running) return Status::Running;
+    resetChildren();
+    current_ = 0;
+    in_catch_ = false;
+    return Status::Failure;
+  }
+  void halt() override {
+    if (catch_on_halt_.get() && !in_catch_ && isActive(status())) {
+      for (std::size_t i = 0; i + 1 < children_.size(); ++i) haltChild(i);
+      if (children_.back()->executeTick() == Status::Running) haltChild(children_.size() - 1);
+    }
+    current_ = 0;
+    skipped_ = 0;
+    in_catch_ = false;
+    ControlNode::halt();
+  }
+
+ private:
+  Input<bool> catch_on_halt_;
+  std::size_t current_ = 0;
+  std::size_t skipped_ = 0;
+  bool in_catch_ = false;
+};
+
 class IfThenElse : public ControlNode {
  public:
   using ControlNode::ControlNode;
@@ -273,6 +415,11 @@ NodeManifest twoOrThree(NodeManifest m) {
   return m;
 }
 
+NodeManifest atLeastTwo(NodeManifest m) {
+  m.min_children = 2;
+  return m;
+}
+
 }  // namespace
 
 void registerControlNodes(Factory& f) {
@@ -302,6 +449,28 @@ void registerControlNodes(Factory& f) {
                              "failures needed to fail; negative counts from the number of "
                              "children")},
              "Ticks all children each tick until enough succeed or fail."));
+  addBuiltin<AsyncSequence>(
+      f, builtinManifest<AsyncSequence>(
+             "AsyncSequence", {},
+             "A Sequence that returns RUNNING after each child that succeeds at once."));
+  addBuiltin<AsyncFallback>(
+      f, builtinManifest<AsyncFallback>(
+             "AsyncFallback", {},
+             "A Fallback that returns RUNNING after each child that fails at once."));
+  addBuiltin<ParallelAll>(
+      f, builtinManifest<ParallelAll>(
+             "ParallelAll",
+             {InputPort<int>("max_failures", 1,
+                             "failures that make it fail; negative counts from the number of "
+                             "children")},
+             "Ticks all children until every one has completed."));
+  addBuiltin<TryCatch>(
+      f, atLeastTwo(builtinManifest<TryCatch>(
+             "TryCatch",
+             {InputPort<bool>("catch_on_halt", false,
+                              "also run the last child when the node is halted in the try block")},
+             "Runs the children but the last as a Sequence; on a failure runs the last one, "
+             "then fails.")));
   addBuiltin<IfThenElse>(
       f, twoOrThree(builtinManifest<IfThenElse>(
              "IfThenElse", {},

@@ -47,9 +47,9 @@ class Force : public DecoratorNode {
   }
 };
 
-// Re-ticks a succeeding child num_cycles times within the tick. With -1 (forever) it yields
-// RUNNING after each success instead of looping inside the tick (a deviation: BehaviorTree.CPP
-// would never return from a tick whose child succeeds at once).
+// Re-ticks a succeeding child until it has succeeded num_cycles times (-1: forever). A child
+// that succeeds at once (it was IDLE) while cycles remain makes it yield: wake-up signal and
+// RUNNING, so one tickExactlyOnce ticks the child at most twice whatever num_cycles is.
 class Repeat : public DecoratorNode {
  public:
   Repeat(const std::string& name, const NodeConfig& config)
@@ -61,18 +61,23 @@ class Repeat : public DecoratorNode {
     bool more = count_ < cycles || cycles == -1;
     setStatus(Status::Running);
     while (more) {
+      const Status before = child_->status();
       const Status s = child_->executeTick();
       if (s == Status::Success) {
         ++count_;
         more = count_ < cycles || cycles == -1;
         resetChild();
-        if (cycles == -1) return Status::Running;
+        if (before == Status::Idle && more) {
+          emitWakeUpSignal();
+          return Status::Running;
+        }
       } else if (s == Status::Failure) {
         count_ = 0;
         resetChild();
         return s;
       } else {
-        return s;  // RUNNING, or SKIPPED (the count is kept)
+        if (s == Status::Skipped) resetChild();  // the count is kept
+        return s;
       }
     }
     count_ = 0;
@@ -88,8 +93,8 @@ class Repeat : public DecoratorNode {
   std::int64_t count_ = 0;
 };
 
-// Re-ticks a failing child up to num_attempts times within the tick; -1 yields RUNNING after
-// each failure (same deviation as Repeat).
+// Re-ticks a failing child up to num_attempts times (-1: forever); yields like Repeat on a
+// child that fails at once while attempts remain.
 class RetryUntilSuccessful : public DecoratorNode {
  public:
   RetryUntilSuccessful(const std::string& name, const NodeConfig& config)
@@ -101,18 +106,25 @@ class RetryUntilSuccessful : public DecoratorNode {
     bool more = tries_ < attempts || attempts == -1;
     setStatus(Status::Running);
     while (more) {
+      const Status before = child_->status();
       const Status s = child_->executeTick();
       if (s == Status::Success) {
         tries_ = 0;
         resetChild();
         return s;
       }
-      if (s != Status::Failure) return s;
+      if (s != Status::Failure) {
+        if (s == Status::Skipped) resetChild();
+        return s;
+      }
       ++tries_;
       attempts = attempts_.get();  // the child may have changed it
       more = tries_ < attempts || attempts == -1;
       resetChild();
-      if (attempts == -1) return Status::Running;
+      if (before == Status::Idle && more) {
+        emitWakeUpSignal();
+        return Status::Running;
+      }
     }
     tries_ = 0;
     return Status::Failure;

@@ -33,6 +33,10 @@ Type typeFromModel(const std::string& name) {
 std::shared_ptr<const NodeManifest> readModel(const XmlElement& e, NodeKind kind) {
   const std::string* id = e.attribute("ID");
   if (id == nullptr || id->empty()) fail(e, "<" + e.tag + "> in <TreeNodesModel> needs an ID");
+  if (kind != NodeKind::SubTree && (*id == "SubTree" || *id == "BehaviorTree" || *id == "root")) {
+    fail(e, "<" + e.tag + " ID=\"" + *id + "\"> in <TreeNodesModel>: the ID is reserved by the "
+            "XML format");
+  }
   auto m = std::make_shared<NodeManifest>();
   m->id = *id;
   m->kind = kind;
@@ -47,11 +51,20 @@ std::shared_ptr<const NodeManifest> readModel(const XmlElement& e, NodeKind kind
       direction = PortDirection::InOut;
     } else {
       if (p.tag == "description") m->description = p.text;
-      continue;  // MetadataFields and other editor data
+      if (p.tag == "MetadataFields") {
+        for (const XmlElement& field : p.children) {
+          if (const std::string* d = field.attribute("description")) m->description = *d;
+        }
+      }
+      continue;  // other editor data
     }
     const std::string* name = p.attribute("name");
     if (name == nullptr || name->empty()) {
       fail(p, "<" + p.tag + "> of '" + *id + "' in <TreeNodesModel> needs a name");
+    }
+    if (name->front() == '_' || *name == "name" || *name == "ID") {
+      fail(p, "'" + *id + "' in <TreeNodesModel>: invalid port name '" + *name +
+                  "' (names starting with '_', 'name' and 'ID' are attributes of every node)");
     }
     if (m->port(*name) != nullptr) fail(p, "'" + *id + "' declares port '" + *name + "' twice");
     PortInfo port;

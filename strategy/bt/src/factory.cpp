@@ -191,10 +191,12 @@ void addModelXml(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement& parent, const
     if (!p.description.empty()) pe->SetText(p.description.c_str());
     e->InsertEndChild(pe);
   }
-  if (!m.description.empty()) {
-    tinyxml2::XMLElement* d = doc.NewElement("description");
-    d->SetText(m.description.c_str());
-    e->InsertEndChild(d);
+  if (!m.description.empty()) {  // as BehaviorTree.CPP writes a manifest's metadata
+    tinyxml2::XMLElement* fields = doc.NewElement("MetadataFields");
+    tinyxml2::XMLElement* d = doc.NewElement("Metadata");
+    d->SetAttribute("description", m.description.c_str());
+    fields->InsertEndChild(d);
+    e->InsertEndChild(fields);
   }
   parent.InsertEndChild(e);
 }

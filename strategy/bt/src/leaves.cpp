@@ -36,6 +36,8 @@ class SetBlackboard : public ActionNode {
       write(*target_, source_->value(), "value");
       return Status::Success;
     }
+    // As BehaviorTree.CPP: it has no text converter for enums nor for entries a script made.
+    if (target_->type() == Type::Enum || target_->scriptCreated()) refuseLiteral();
     // Converting the literal again only when the target's type changed keeps ticks cheap.
     if (!cached_ || cached_type_ != target_->type() || cached_enum_ != target_->enumInfo()) {
       if (target_->type() == Type::Any) {
@@ -55,6 +57,16 @@ class SetBlackboard : public ActionNode {
   }
 
  private:
+  [[noreturn]] void refuseLiteral() const {
+    const std::string why = target_->type() == Type::Enum
+                                ? "holds an enum (" + typeName(Type::Enum, target_->enumInfo()) + ")"
+                                : "was created by a script";
+    fail("port 'value': cannot write the literal '" + literal_ + "' into blackboard entry '" +
+         target_->key() + "', which " + why +
+         ": BehaviorTree.CPP cannot convert text into it; use <Script code=\"" + target_->key() +
+         " := " + literal_ + "\"/>");
+  }
+
   Entry* target_ = nullptr;
   const Entry* source_ = nullptr;
   std::string literal_;

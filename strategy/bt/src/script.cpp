@@ -679,11 +679,13 @@ SVal Script::Program::eval(int index) const {
                                               : Tok::Slash;
         v = arith(op, view(target.value()), v);
       }
+      const bool creating = !target.declared();
       try {
         target.assign(materialize(v));
       } catch (const TreeError& e) {
         runtimeError(code, e.detail());
       }
+      if (creating) target.markScriptCreated();
       return view(target.value());
     }
   }

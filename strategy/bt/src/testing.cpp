@@ -117,12 +117,12 @@ void TraceWriter::onTransition(const Transition& transition) {
   out_ << formatTransition(transition) << '\n';
 }
 
-Status runTraced(Tree& tree, int ticks, double dt_ms, std::ostream& out) {
+Status runTraced(Tree& tree, int ticks, double dt_ms, std::ostream& out, TickMode mode) {
   TraceWriter writer(out);
   tree.addObserver(writer);
   Status last = Status::Idle;
   for (int i = 0; i < ticks; ++i) {
-    last = tree.tick(dt_ms);
+    last = tree.tick(dt_ms, mode);
     out << tree.tickCount() << " root " << toString(last) << '\n';
   }
   tree.removeObserver(writer);

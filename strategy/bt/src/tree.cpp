@@ -18,17 +18,58 @@ detail::TreeData& data(const std::unique_ptr<detail::TreeData>& d) {
 }
 }  // namespace
 
-Status Tree::tick(double dt_ms) {
+std::string_view toString(TickMode mode) {
+  switch (mode) {
+    case TickMode::ExactlyOnce:
+      return "exactly-once";
+    case TickMode::Once:
+      return "once";
+    case TickMode::WhileRunning:
+      return "while-running";
+  }
+  return "?";
+}
+
+std::optional<TickMode> parseTickMode(std::string_view text) {
+  for (TickMode m : {TickMode::ExactlyOnce, TickMode::Once, TickMode::WhileRunning}) {
+    if (text == toString(m)) return m;
+  }
+  return std::nullopt;
+}
+
+// The loop of BehaviorTree.CPP's Tree::tickRoot, on the simulated clock: a "sleep" between the
+// ticks of WhileRunning advances the clock by dt and consumes the wake-up signal.
+Status Tree::tick(double dt_ms, TickMode mode) {
   detail::TreeData& d = data(d_);
   if (!(dt_ms >= 0.0) || !std::isfinite(dt_ms)) {
     throw TreeError("tick: dt must be a finite number of milliseconds >= 0");
   }
-  d.context->now_ms += dt_ms;
-  ++d.context->tick;
+  TickContext& c = *d.context;
   TreeNode& r = *d.nodes.front();
-  const Status s = r.executeTick();
-  if (isCompleted(s)) r.resetStatus();
-  return s;
+  ++c.tick;
+  std::uint64_t root_ticks = 0;
+  auto tickRoot = [&] {
+    if (++root_ticks > kMaxRootTicksPerCall) {
+      throw TreeError("tick (" + std::string(toString(mode)) + "): the root is still RUNNING after " +
+                      std::to_string(kMaxRootTicksPerCall) +
+                      " root ticks in one call (a Repeat or RetryUntilSuccessful with -1 whose "
+                      "child completes at once?)");
+    }
+    return r.executeTick();
+  };
+  c.now_ms += dt_ms;
+  Status s = tickRoot();
+  while (true) {
+    while (mode != TickMode::ExactlyOnce && s == Status::Running && c.wake_up) {
+      c.wake_up = false;
+      s = tickRoot();
+    }
+    if (isCompleted(s)) r.resetStatus();
+    if (mode != TickMode::WhileRunning || s != Status::Running) return s;
+    c.wake_up = false;
+    c.now_ms += dt_ms;
+    s = tickRoot();
+  }
 }
 
 void Tree::halt() {

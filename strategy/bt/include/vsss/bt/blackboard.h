@@ -45,6 +45,10 @@ class Entry {
   // stored. Throws TreeError on a conflicting type.
   void declare(Type type, const EnumInfo* info);
   void markDeclared() { declared_ = true; }
+  // Created by a script's ':=' (not by a port, C++ or SetBlackboard). BehaviorTree.CPP gives
+  // such an entry no text converter, so SetBlackboard cannot write a literal into it.
+  bool scriptCreated() const { return script_created_; }
+  void markScriptCreated() { script_created_ = true; }
 
  private:
   std::string key_;
@@ -53,6 +57,7 @@ class Entry {
   const EnumInfo* enum_info_ = nullptr;
   bool declared_ = false;
   bool literal_ = false;  // value_ is a string from a literal and type_ is Any
+  bool script_created_ = false;
   std::uint64_t writes_ = 0;
 };
 

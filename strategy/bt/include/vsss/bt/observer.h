@@ -67,6 +67,9 @@ class TickContext : public std::enable_shared_from_this<TickContext> {
   double now_ms = 0.0;
   std::uint64_t tick = 0;
   std::uint64_t sequence = 0;  // increments at every executeTick, orders ticks within a tick
+  // BehaviorTree.CPP's wake-up signal: set by a node that yields (returns RUNNING to be
+  // interruptible), consumed by Tree::tickOnce / tickWhileRunning, which then tick again at once.
+  bool wake_up = false;
 
   bool observed() const { return !observers_.empty(); }
   void notify(const TreeNode& node, Status from, Status to) const;

@@ -62,7 +62,9 @@ class TraceWriter : public TreeObserver {
   std::ostream& out_;
 };
 
-// Ticks `tree` `ticks` times advancing dt_ms each, printing the trace; returns the last status.
-Status runTraced(Tree& tree, int ticks, double dt_ms, std::ostream& out);
+// Ticks `tree` `ticks` times (Tree::tick(dt_ms, mode)), printing the trace; returns the last
+// status.
+Status runTraced(Tree& tree, int ticks, double dt_ms, std::ostream& out,
+                 TickMode mode = TickMode::ExactlyOnce);
 
 }  // namespace vsss::bt

@@ -9,6 +9,7 @@
 // nothing mutable and may be ticked in parallel threads.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,19 @@ struct SubtreeInstance {
   const TreeNode* root = nullptr;
 };
 
+// The three ways BehaviorTree.CPP ticks a tree (docs/BT.md, "Ticking").
+enum class TickMode : std::uint8_t {
+  ExactlyOnce,   // one root tick; a wake-up signal stays pending (the default)
+  Once,          // one root tick, then again at once while RUNNING and woken up
+  WhileRunning,  // like Once, and again (dt later) until the root completes
+};
+std::string_view toString(TickMode mode);  // "exactly-once", "once", "while-running"
+std::optional<TickMode> parseTickMode(std::string_view text);
+
+// tickOnce and tickWhileRunning stop with a TreeError after this many root ticks in one call:
+// BehaviorTree.CPP would loop forever on a Repeat num_cycles="-1" whose child succeeds at once.
+inline constexpr std::uint64_t kMaxRootTicksPerCall = 100000;
+
 class Tree {
  public:
   Tree();
@@ -44,9 +58,14 @@ class Tree {
   Tree& operator=(Tree&&) noexcept;
   ~Tree();
 
-  // Advances the clock by dt_ms (>= 0), ticks the root once and returns its status. When the
-  // root completes, its status goes back to IDLE so that the next tick starts over.
-  Status tick(double dt_ms = 0.0);
+  // Advances the clock by dt_ms (>= 0), ticks the root once and returns its status
+  // (BehaviorTree.CPP's tickExactlyOnce). When the root completes, its status goes back to IDLE
+  // so that the next tick starts over.
+  Status tick(double dt_ms = 0.0) { return tick(dt_ms, TickMode::ExactlyOnce); }
+  // In `mode`: Once re-ticks (same clock) while the root is RUNNING after a wake-up signal;
+  // WhileRunning also advances the clock by dt_ms and ticks again while the root is RUNNING.
+  // Each call counts as one tick (tickCount(), Transition::tick).
+  Status tick(double dt_ms, TickMode mode);
   // Halts every running node (their statuses become IDLE).
   void halt();
 

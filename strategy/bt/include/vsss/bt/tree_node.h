@@ -182,6 +182,9 @@ class TreeNode {
   // Default: back to IDLE. Controls and decorators also halt their children.
   virtual void halt() { resetStatus(); }
   void setStatus(Status status);
+  // Asks Tree::tickOnce (and tickWhileRunning) to tick the tree again at once; tickExactlyOnce
+  // leaves the signal pending. Yielding nodes call it before returning RUNNING.
+  void emitWakeUpSignal() const { context_->wake_up = true; }
 
  private:
   friend class detail::TreeBuilder;
@@ -286,13 +289,24 @@ class DecoratorNode : public TreeNode {
 // The tick function of a lambda-registered leaf. The node gives access to ports and blackboard.
 using SimpleTick = std::function<Status(TreeNode&)>;
 
+// Like BehaviorTree.CPP's SimpleActionNode, it is set RUNNING before the function is called, so
+// that each tick from IDLE shows IDLE -> RUNNING -> result.
 class SimpleActionNode : public ActionNode {
  public:
   SimpleActionNode(const std::string& name, const NodeConfig& config, SimpleTick fn)
       : ActionNode(name, config), fn_(std::move(fn)) {}
 
  protected:
-  Status tick() override { return fn_(*this); }
+  Status tick() override {
+    Status previous = status();
+    if (previous == Status::Idle) {
+      setStatus(Status::Running);
+      previous = Status::Running;
+    }
+    const Status result = fn_(*this);
+    if (result != previous) setStatus(result);  // SKIPPED too, as BehaviorTree.CPP does
+    return result;
+  }
 
  private:
   SimpleTick fn_;
