@@ -72,7 +72,7 @@ TEST_CASE("tickWhileRunning ticks until the root completes, advancing the clock 
   Factory f;
   Tree tree = f.createTreeFromText(wrap("<Sleep msec=\"50\"/>"));
   CHECK(tree.tick(10.0, TickMode::WhileRunning) == Status::Success);
-  CHECK(tree.nowMs() == 50.0);
+  CHECK(tree.nowMs() == 60.0);  // started at the first tick (10 ms), done 50 ms later
   CHECK(tree.tickCount() == 1);
   Tree forever = f.createTreeFromText(
       wrap("<KeepRunningUntilFailure><AlwaysSuccess/></KeepRunningUntilFailure>"));

@@ -394,7 +394,10 @@ class WhileDoElse : public ControlNode {
     setStatus(Status::Running);
     const Status condition = children_[0]->executeTick();
     if (condition == Status::Running) return condition;
-    if (condition == Status::Skipped) fail("the condition (first child) returned SKIPPED");
+    if (condition == Status::Skipped) {
+      resetChildren();  // BehaviorTree.CPP resets them, then fails (returning IDLE)
+      fail("the condition (first child) returned SKIPPED");
+    }
     Status s = Status::Failure;
     if (condition == Status::Success) {
       if (children_.size() == 3) haltChild(2);
