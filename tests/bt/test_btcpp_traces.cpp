@@ -53,14 +53,14 @@ std::vector<Case> readCases(const std::string& path) {
   return cases;
 }
 
-// As the harness prints a root blackboard entry: bools as true/false, numbers and enums as
-// numbers (%.17g), strings as they are, "-" when missing or empty.
+// As the harness prints a root blackboard entry: bools as 1/0 (BehaviorTree.CPP's scripts keep
+// true and false as numbers), numbers and enums as %.17g, strings as they are, "-" when missing.
 std::string show(const Blackboard& bb, const std::string& key) {
   const Entry* e = bb.find(key);
   if (e == nullptr || !e->hasValue()) return "-";
   const Value& v = e->value();
   char buf[64];
-  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "1" : "0";
   if (const auto* s = std::get_if<std::string>(&v)) return *s;
   double number = 0.0;
   if (const auto* i = std::get_if<std::int64_t>(&v)) number = static_cast<double>(*i);

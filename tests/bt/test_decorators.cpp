@@ -56,10 +56,11 @@ TEST_CASE("Repeat does not yield after a child that was RUNNING: it ticks it aga
 
 TEST_CASE("Repeat with num_cycles -1 yields after each immediate success, not after a running one") {
   Factory f = withMocks({{"A", "S"}, {"B", "R,S"}});
+  Factory g = f;
   Tree tree = f.createTreeFromText(wrap("<Repeat num_cycles=\"-1\"><A/></Repeat>"));
   for (int i = 0; i < 4; ++i) CHECK(tree.tick() == Status::Running);
   CHECK(mock(tree, "A").ticks() == 4);
-  Tree b = f.createTreeFromText(wrap("<Repeat num_cycles=\"-1\"><B/></Repeat>"));
+  Tree b = g.createTreeFromText(wrap("<Repeat num_cycles=\"-1\"><B/></Repeat>"));
   CHECK(b.tick() == Status::Running);  // R
   CHECK(b.tick() == Status::Running);  // S after R (no yield), S from IDLE (yield)
   CHECK(mock(b, "B").ticks() == 3);
@@ -67,10 +68,11 @@ TEST_CASE("Repeat with num_cycles -1 yields after each immediate success, not af
 
 TEST_CASE("Repeat num_cycles 2147483647 costs two child ticks per tick, and tickOnce is bounded") {
   Factory f;
-  const std::string xml = wrap("<Repeat num_cycles=\"2147483647\"><AlwaysSuccess/></Repeat>");
-  Tree tree = f.createTreeFromText(xml);
+  f.registerBehaviorTreeFromText(
+      wrap("<Repeat num_cycles=\"2147483647\"><AlwaysSuccess/></Repeat>"));
+  Tree tree = f.createTree("Main");
   CHECK(tree.tick() == Status::Running);
-  Tree once = f.createTreeFromText(xml);
+  Tree once = f.createTree("Main");
   CHECK_THROWS_WITH(once.tick(0.0, TickMode::Once),
                     Catch::Contains("still RUNNING after 100000 root ticks in one call"));
 }

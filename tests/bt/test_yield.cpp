@@ -57,13 +57,13 @@ TEST_CASE("Plain Sequence, Fallback, reactive nodes and SubTree never yield") {
 
 TEST_CASE("tickExactlyOnce leaves the wake-up pending; tickOnce re-ticks while woken up") {
   Factory f = withMocks({{"A", "S"}, {"B", "S"}, {"C", "R,S"}});
-  const std::string xml = wrap("<SequenceWithMemory><A/><B/><C/></SequenceWithMemory>");
-  Tree once = f.createTreeFromText(xml);
+  f.registerBehaviorTreeFromText(wrap("<SequenceWithMemory><A/><B/><C/></SequenceWithMemory>"));
+  Tree once = f.createTree("Main");
   CHECK(once.tick(10.0, TickMode::Once) == Status::Running);  // A, B (woken), C: RUNNING
   CHECK(mock(once, "C").ticks() == 1);
   CHECK(once.tickCount() == 1);
   CHECK(once.nowMs() == 10.0);  // re-ticks after a wake-up do not advance the clock
-  Tree exact = f.createTreeFromText(xml);
+  Tree exact = f.createTree("Main");
   CHECK(exact.tick(10.0) == Status::Running);
   CHECK(mock(exact, "B").ticks() == 0);
 }
@@ -71,10 +71,11 @@ TEST_CASE("tickExactlyOnce leaves the wake-up pending; tickOnce re-ticks while w
 TEST_CASE("tickWhileRunning ticks until the root completes, advancing the clock each time") {
   Factory f;
   Tree tree = f.createTreeFromText(wrap("<Sleep msec=\"50\"/>"));
+  Factory g;
   CHECK(tree.tick(10.0, TickMode::WhileRunning) == Status::Success);
   CHECK(tree.nowMs() == 60.0);  // started at the first tick (10 ms), done 50 ms later
   CHECK(tree.tickCount() == 1);
-  Tree forever = f.createTreeFromText(
+  Tree forever = g.createTreeFromText(
       wrap("<KeepRunningUntilFailure><AlwaysSuccess/></KeepRunningUntilFailure>"));
   CHECK_THROWS_AS(forever.tick(10.0, TickMode::WhileRunning), TreeError);
 }
@@ -116,15 +117,17 @@ TEST_CASE("ParallelAll waits for every child and fails at max_failures failures"
   const auto xml = [](const char* max) {
     return wrap(std::string("<ParallelAll max_failures=\"") + max + "\"><A/><B/><C/></ParallelAll>");
   };
+  Factory f2 = f;
+  Factory f4 = f;
   Tree one = f.createTreeFromText(xml("1"));
   CHECK(one.tick() == Status::Running);
   CHECK(one.tick() == Status::Running);
   CHECK(one.tick() == Status::Failure);  // all done, one failure
   CHECK(mock(one, "B").ticks() == 1);    // a completed child is not ticked again
-  Tree two = f.createTreeFromText(xml("2"));
+  Tree two = f2.createTreeFromText(xml("2"));
   for (int i = 0; i < 2; ++i) two.tick();
   CHECK(two.tick() == Status::Success);
-  CHECK_THROWS_WITH(f.createTreeFromText(xml("4"), "p.xml"),
+  CHECK_THROWS_WITH(f4.createTreeFromText(xml("4"), "p.xml"),
                     Catch::Contains("max_failures 4 can never be reached with 3 children"));
 }
 
