@@ -46,7 +46,7 @@ void writeTransitions(const sim::Recording& rec, const std::string& path) {
 
 constexpr double kTableBefore = kBefore;  // s of role changes and transitions listed before
 constexpr double kTableAfter = 0.5;       // s after it
-constexpr std::size_t kMaxTableRows = 80;
+constexpr std::size_t kMaxTableRows = 60;
 
 constexpr const char* kStyle =
     "body{font-family:sans-serif;margin:1.5em 2em;max-width:84em;color:#222}"
@@ -60,7 +60,10 @@ constexpr const char* kStyle =
     "img{max-width:100%}img.big{width:560px}.frames{display:flex;gap:1.5em;flex-wrap:wrap;"
     "align-items:flex-start}figure{margin:0}figcaption{color:#555;font-size:.9em}"
     ".links a{font-family:monospace;margin-right:.3em}tr.after td{color:#888}"
-    "tr.failure td{background:#fdd;font-weight:bold}svg text{font-family:sans-serif}";
+    "tr.failure td{background:#fdd;font-weight:bold}svg text{font-family:sans-serif}"
+    "table.changes{font-size:.85em}table.changes td:first-child{white-space:nowrap}"
+    "table.changes td:last-child{font-family:monospace;word-break:break-all}"
+    ".scroll{max-height:32em;overflow:auto;display:inline-block}";
 
 std::string fmt(const char* f, double v, bool integer = false) {
   char buf[64];
@@ -255,7 +258,8 @@ void writeChanges(std::ostream& html, const sim::Recording& rec, const ScenarioR
     html << "<p class=\"note\">No role changes or transitions in this window.</p>\n";
     return;
   }
-  html << "<table><tr><th>time</th><th>tick</th><th>team</th><th>what</th><th></th></tr>\n";
+  html << "<div class=\"scroll\"><table class=\"changes\"><tr><th>time</th><th>tick</th>"
+          "<th>team</th><th>what</th><th></th></tr>\n";
   bool failure_shown = false;
   auto failureRow = [&] {
     html << "<tr class=\"failure\"><td>" << seconds(r.failure_time) << "</td><td>" << r.failure_tick
@@ -271,7 +275,7 @@ void writeChanges(std::ostream& html, const sim::Recording& rec, const ScenarioR
          << escapeHtml(c.text) << "</td></tr>\n";
   }
   if (!failure_shown) failureRow();
-  html << "</table>\n";
+  html << "</table></div>\n";
   if (skipped > 0) {
     html << "<p class=\"note\">" << skipped << " more rows farther from the failure are in "
          << "<a href=\"transitions.txt\">transitions.txt</a>.</p>\n";
@@ -376,10 +380,6 @@ std::string writeFailureReport(const Scenario& s, const ScenarioResult& r,
     html << "<h2>" << escapeHtml(failed.quantity) << "</h2>\n";
     writePlot(html, failed, r.failure_time);
   }
-  html << "<h2>Around the failure (" << seconds(r.failure_time - kTableBefore) << " to "
-       << seconds(r.failure_time + kTableAfter) << ")</h2>\n";
-  writeChanges(html, rec, r);
-
   html << "<h2>Frames, " << seconds(frames.times.front()) << " to " << seconds(frames.times.back())
        << "</h2>\n<div class=\"frames\">";
   if (frames.marked) {
@@ -398,7 +398,12 @@ std::string writeFailureReport(const Scenario& s, const ScenarioResult& r,
     html << "<a" << (marked ? " class=\"FAIL\"" : "") << " href=\"frames/" << frames.frames[i]
          << "\">" << fmt("%.2f", frames.times[i]) << "</a> ";
   }
-  html << "</p>\n<p>Files: <a href=\"trace.csv\">trace.csv</a> (every tick: referee, ball, poses, "
+  html << "</p>\n";
+  html << "<h2>Around the failure (" << seconds(r.failure_time - kTableBefore) << " to "
+       << seconds(r.failure_time + kTableAfter) << ")</h2>\n";
+  writeChanges(html, rec, r);
+
+  html << "<p>Files: <a href=\"trace.csv\">trace.csv</a> (every tick: referee, ball, poses, "
           "roles), <a href=\"transitions.txt\">transitions.txt</a> (every behavior-tree and FSM "
           "transition).</p>\n</body></html>\n";
   return (dir / "index.html").string();

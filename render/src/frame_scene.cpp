@@ -81,7 +81,7 @@ class FrameBuilder {
       : in_(in), f_(f), o_(o), m_(metricsFor(o)) {
     scene_.width = o.width;
     scene_.height = o.height;
-    scene_.background = palette::kBackground;
+    scene_.background = palette::kWall;  // see field()
     scene_.view = frameView(f, o);
   }
 
@@ -131,9 +131,18 @@ class FrameBuilder {
   void field() {
     const double hx = f_.halfLength(), hy = f_.halfWidth(), gy = f_.goal_width / 2;
     const double gx = hx + f_.goal_depth, wt = f_.wall_thickness;
-    add(Fill{{{-gx - wt, -hy - wt}, {gx + wt, -hy - wt}, {gx + wt, hy + wt}, {-gx - wt, hy + wt}},
-             palette::kWall},
-        "walls");
+    // The scene's background is the wall colour and the margin outside the walls is painted
+    // over it in four strips: the same picture as a wall rectangle over a dark background, with
+    // most of a frame's pixels filled once fewer (bench_render).
+    const Vec2 a = scene_.view.toPixel({-gx - wt, hy + wt}),
+               b = scene_.view.toPixel({gx + wt, -hy - wt});
+    const double w = o_.width, h = o_.height;
+    for (const Rect& r :
+         {Rect{0, 0, w, a.y}, Rect{0, b.y, w, h}, Rect{0, a.y, a.x, b.y}, Rect{b.x, a.y, w, b.y}}) {
+      if (r.width() <= 0 || r.height() <= 0) continue;
+      addPx(Fill{{{r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}}, palette::kBackground},
+            "margin");
+    }
     add(Fill{f_.boundary(), palette::kField}, "field");
     // Each goal pocket is tinted with the colour of the team defending it.
     for (sim::Side side : {sim::Side::Left, sim::Side::Right}) {
@@ -145,23 +154,23 @@ class FrameBuilder {
                withAlpha(palette::team(defender), 70)},
           "goal " + which);
     }
-    const double w = m_.line();
-    add(Stroke{f_.boundary(), palette::kLine, w, true}, "line boundary");
-    line({0.0, -hy}, {0.0, hy}, "line centre", w);
-    add(Circle{{0.0, 0.0}, f_.centre_circle_radius, palette::kLine, w}, "centre circle");
+    const double lw = m_.line();
+    add(Stroke{f_.boundary(), palette::kLine, lw, true}, "line boundary");
+    line({0.0, -hy}, {0.0, hy}, "line centre", lw);
+    add(Circle{{0.0, 0.0}, f_.centre_circle_radius, palette::kLine, lw}, "centre circle");
     add(Circle{{0.0, 0.0}, kMarkRadius, palette::kLine}, "centre mark");
     const double ax = hx - f_.goal_area_depth, ay = f_.goal_area_width / 2;
     for (sim::Side side : {sim::Side::Left, sim::Side::Right}) {
       const double s = sim::sign(side);
       const std::string which = side == sim::Side::Left ? "left" : "right";
-      line({s * hx, -gy}, {s * hx, gy}, "goal line " + which, std::max(1.0, w / 2));
-      add(Stroke{{{s * hx, -ay}, {s * ax, -ay}, {s * ax, ay}, {s * hx, ay}}, palette::kLine, w},
+      line({s * hx, -gy}, {s * hx, gy}, "goal line " + which, std::max(1.0, lw / 2));
+      add(Stroke{{{s * hx, -ay}, {s * ax, -ay}, {s * ax, ay}, {s * hx, ay}}, palette::kLine, lw},
           "goal area " + which);
       add(Circle{f_.penaltyMark(side), kMarkRadius, palette::kLine}, "penalty mark " + which);
     }
     for (sim::Quadrant q :
          {sim::Quadrant::Q1, sim::Quadrant::Q2, sim::Quadrant::Q3, sim::Quadrant::Q4}) {
-      cross(f_.freeBallMark(q), palette::kLine, w,
+      cross(f_.freeBallMark(q), palette::kLine, lw,
             "free-ball mark " + std::string(sim::toString(q)));
     }
   }

@@ -43,7 +43,7 @@ TEST_CASE("a snapshot gives the field, six robots with id patch and heading, the
   const Scene s = buildFrameScene(test::sampleFrame(), {}, {});
   CHECK(s.width == 800);
   CHECK(s.height == 700);
-  for (const char* tag : {"walls",
+  for (const char* tag : {"margin",
                           "field",
                           "goal left",
                           "goal right",
