@@ -39,7 +39,11 @@ class VideoOut {
  public:
   VideoOut(const std::string& path, int width, int height, double fps) : path_(path) {
     if (!videoNeedsFfmpeg(path)) {
-      apng_.emplace(path, 1.0 / fps);
+      try {
+        apng_.emplace(path, 1.0 / fps);
+      } catch (const std::exception& e) {
+        throw std::invalid_argument(std::string("--video: ") + e.what());  // bad output: exit 2
+      }
       return;
     }
     if (!ffmpegInstalled()) {
@@ -68,7 +72,11 @@ class VideoOut {
 
   void add(const render::Image& frame) {
     if (apng_) {
-      apng_->add(frame);
+      try {
+        apng_->add(frame);
+      } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(e.what());
+      }
     } else if (std::fwrite(frame.rgba.data(), 1, frame.rgba.size(), pipe_) != frame.rgba.size()) {
       throw std::invalid_argument("--video " + path_ + ": ffmpeg stopped reading");
     }

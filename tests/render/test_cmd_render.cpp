@@ -109,6 +109,8 @@ TEST_CASE("render --video writes the window as an animated PNG, or through ffmpe
   }
   CHECK(frames == 6);
   CHECK(fs::exists(out / "legend.png"));
+  CHECK(render({recordingFile(), "--from", "0.5", "--to", "0.6", "--out", out.string(), "--video",
+                (out / "no" / "such" / "dir.png").string()}) == 2);
   const std::string mp4 = (out / "window.mp4").string();
   const int rc = render({recordingFile(), "--from", "0.5", "--to", "0.6", "--size", "320x280",
                          "--out", out.string(), "--video", mp4});
