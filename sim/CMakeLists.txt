@@ -5,6 +5,7 @@ vsss_library(vsss_sim
     src/drive_model.cpp
     src/field.cpp
     src/match.cpp
+    src/match_statistics.cpp
     src/overlap.cpp
     src/placement_rules.cpp
     src/recording.cpp

@@ -15,8 +15,11 @@ namespace vsss::app {
 int runMatch(int argc, char** argv) {
   return guarded("match", [&] {
     cxxopts::Options options("vsss match", "Play one game between two policies");
-    options.add_options()("blue", "Blue team's policy", cxxopts::value<std::string>())(
-        "yellow", "Yellow team's policy", cxxopts::value<std::string>())(
+    options.add_options()("blue",
+                          "Blue team's policy: bt, bt:TREE.xml, fsm, fsm:transitions=N, idle, "
+                          "chaser",
+                          cxxopts::value<std::string>())("yellow", "Yellow team's policy",
+                                                         cxxopts::value<std::string>())(
         "seed", "Match seed", cxxopts::value<std::uint64_t>()->default_value("1"))(
         "duration", "Seconds of play in the game (two halves), > 0",
         cxxopts::value<double>()->default_value("600"))(
@@ -50,6 +53,8 @@ int runMatch(int argc, char** argv) {
     config.record = args.count("record") > 0;
     config.description = "vsss match --blue " + blue + " --yellow " + yellow + " --seed " +
                          std::to_string(config.seed);
+    // Checked (and a tree file hashed) before the game; printed so a result names its tree.
+    const PolicyInfo blue_info = describePolicy(blue), yellow_info = describePolicy(yellow);
     sim::Match match(config, makePolicy(blue), makePolicy(yellow));
 
     const auto start = std::chrono::steady_clock::now();  // reporting only
@@ -58,6 +63,12 @@ int runMatch(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     printMatchSummary(std::cout, result, blue, yellow);
+    for (const auto* info : {&blue_info, &yellow_info}) {
+      if (!info->tree.empty()) {
+        std::printf("%s tree: %s (FNV-1a %s)\n", info == &blue_info ? "blue" : "yellow",
+                    info->tree.c_str(), info->tree_hash.c_str());
+      }
+    }
     std::printf("state hash: %016" PRIx64 "\nreal-time factor: %.0fx (%.2f s wall)\n",
                 result.final_hash, result.time / wall, wall);
     if (config.record) {

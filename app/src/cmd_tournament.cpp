@@ -2,15 +2,19 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/policies.h"
+#include "vsss/app/stats.h"
 #include "vsss/app/tournament.h"
 
 namespace vsss::app {
@@ -40,6 +44,9 @@ class Progress {
   Progress(const TournamentSettings& s, std::size_t total)
       : s_(s), total_(total), tty_(isatty(STDERR_FILENO) != 0), start_(Clock::now()) {}
 
+  // More games to come (a pilot's rest).
+  void expect(std::size_t more) { total_ += more; }
+
   void operator()(const GameRecord& g) {
     ++done_;
     const int d = g.difference();
@@ -61,7 +68,8 @@ class Progress {
  private:
   std::string line(bool bar) const {
     const double t = elapsed();
-    const double eta = t / static_cast<double>(done_) * static_cast<double>(total_ - done_);
+    const double eta =
+        done_ ? t / static_cast<double>(done_) * static_cast<double>(total_ - done_) : 0.0;
     std::string out;
     if (bar) {
       constexpr std::size_t kWidth = 24;
@@ -97,6 +105,127 @@ void prepareOutput(const std::string& dir) {
   }
 }
 
+// `--games N` or `--games auto`: how many games each pairing plays.
+struct GameCount {
+  int games = 250;  // when fixed
+  bool automatic = false;
+  double effect = 0.0;       // goals per game to detect (auto)
+  std::optional<double> sd;  // the goal difference's sd to plan with; else from a pilot
+  int pilot = 40;            // games played first to estimate the sd
+  int max_games = 20000;
+};
+
+GameCount parseGameCount(const cxxopts::ParseResult& args) {
+  GameCount c;
+  const std::string text = args["games"].as<std::string>();
+  c.pilot = args["pilot"].as<int>();
+  c.max_games = args["max-games"].as<int>();
+  if (text == "auto") {
+    c.automatic = true;
+    if (!args.count("effect")) throw UsageError("--games auto needs --effect GOALS");
+    c.effect = args["effect"].as<double>();
+    if (!(c.effect > 0.0)) throw UsageError("--effect must be > 0 (goals per game)");
+    if (args.count("sd")) {
+      c.sd = args["sd"].as<double>();
+      if (!(*c.sd >= 0.0)) throw UsageError("--sd must be >= 0");
+    }
+    if (c.pilot < 2) throw UsageError("--pilot must be >= 2");
+    if (c.max_games < c.pilot) throw UsageError("--max-games must be >= --pilot");
+    return c;
+  }
+  if (args.count("effect") || args.count("sd")) {
+    throw UsageError("--effect and --sd go with --games auto");
+  }
+  int n = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || n < 1) {
+    throw UsageError("--games must be a whole number >= 1 or 'auto', not '" + text + "'");
+  }
+  c.games = n;
+  return c;
+}
+
+// The games needed for `c.effect` with sd `sd`, within --max-games.
+int plannedGames(const GameCount& c, double sd) {
+  const auto n = valuesNeeded(c.effect, sd);
+  if (!n || *n > c.max_games) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "--games auto: detecting %.3f goals with an sd of %.3f needs %s games, more "
+                  "than --max-games %d",
+                  c.effect, sd, n ? std::to_string(*n).c_str() : "over 10^8", c.max_games);
+    throw UsageError(text);
+  }
+  return static_cast<int>(*n);
+}
+
+struct Played {
+  TournamentSettings settings;
+  std::vector<GameRecord> games;
+  double wall = 0.0;
+};
+
+// Plays one pairing; with --games auto, the pilot first and then the rest.
+Played playPairing(TournamentSettings s, const GameCount& count, const Shard& shard, int jobs) {
+  Played out;
+  Progress progress(s, 0);
+  auto play = [&](const std::vector<int>& indices) {
+    progress.expect(indices.size());
+    auto games = playGames(s, indices, jobs, [&](const GameRecord& g) { progress(g); });
+    out.games.insert(out.games.end(), games.begin(), games.end());
+  };
+  if (count.automatic) {
+    double sd = 0.0;
+    if (count.sd) {
+      sd = *count.sd;
+      s.games = std::max(2, plannedGames(count, sd));
+      play(shardGames(s.games, shard));
+    } else {
+      s.games = count.pilot;
+      play(shardGames(s.games, shard));
+      std::vector<double> d;
+      for (const auto& g : out.games) d.push_back(g.difference());
+      sd = sampleSd(d);
+      const int n = std::max(count.pilot, plannedGames(count, sd));
+      std::vector<int> rest;
+      for (int i = count.pilot; i < n; ++i) rest.push_back(i);
+      s.games = n;
+      play(rest);
+    }
+    std::fprintf(stderr,
+                 "vsss tournament: --games auto: sd %.3f%s -> %d games to detect %.3f goals "
+                 "(5 %% two-sided, 80 %% power)\n",
+                 sd,
+                 count.sd ? " (--sd)"
+                          : (" from a pilot of " + std::to_string(count.pilot) + " games").c_str(),
+                 s.games, count.effect);
+  } else {
+    s.games = count.games;
+    const std::vector<int> indices = shardGames(s.games, shard);
+    if (indices.empty()) {
+      std::cerr << "vsss tournament: shard " << shard.index << "/" << shard.count << " of "
+                << s.games << " games is empty\n";
+    }
+    play(indices);
+  }
+  out.settings = s;
+  out.wall = progress.elapsed();
+  return out;
+}
+
+std::string commandText(int argc, char** argv) {
+  std::string c = "vsss";
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i == 0) {
+      c += " tournament";
+      continue;
+    }
+    c += " " + a;
+  }
+  return c;
+}
+
 }  // namespace
 
 int runTournament(int argc, char** argv) {
@@ -105,10 +234,21 @@ int runTournament(int argc, char** argv) {
                              "Play many games between two policies in parallel; statistics are "
                              "from --blue's point of view (docs/TOURNAMENT.md)");
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    options.add_options()("blue", "The first policy (it wears blue in even games)",
-                          cxxopts::value<std::string>())("yellow", "The second policy",
+    options.add_options()("blue",
+                          "The first policy, or a comma-separated list of them (bt, bt:TREE.xml, "
+                          "fsm, fsm:transitions=N, idle, chaser); it wears blue in even games",
+                          cxxopts::value<std::string>())("yellow", "The second policy, or a list",
                                                          cxxopts::value<std::string>())(
-        "games", "Number of games, >= 1", cxxopts::value<int>()->default_value("250"))(
+        "games", "Number of games per pairing, >= 1, or 'auto' (with --effect)",
+        cxxopts::value<std::string>()->default_value("250"))(
+        "effect", "--games auto: the mean goal difference to detect (goals per game)",
+        cxxopts::value<double>())(
+        "sd", "--games auto: the goal difference's sd to plan with (else from a pilot)",
+        cxxopts::value<double>())("pilot",
+                                  "--games auto: games played first to estimate the sd, >= 2",
+                                  cxxopts::value<int>()->default_value("40"))(
+        "max-games", "--games auto: refuse to plan more games than this",
+        cxxopts::value<int>()->default_value("20000"))(
         "jobs", "Games played at once, >= 1",
         cxxopts::value<int>()->default_value(std::to_string(cores)))(
         "seed", "Tournament seed", cxxopts::value<std::uint64_t>()->default_value("1"))(
@@ -125,39 +265,71 @@ int runTournament(int argc, char** argv) {
     for (const char* required : {"blue", "yellow", "out"}) {
       if (!args.count(required)) throw UsageError(std::string("--") + required + " is required");
     }
-    TournamentSettings s;
-    s.first = args["blue"].as<std::string>();
-    s.second = args["yellow"].as<std::string>();
-    s.games = args["games"].as<int>();
-    s.seed = args["seed"].as<std::uint64_t>();
-    s.duration = args["duration"].as<double>();
-    s.vision_noise = args["vision-noise"].as<double>();
-    s.heading_noise = args["heading-noise"].as<double>();
-    validate(s);
+    const std::vector<std::string> firsts =
+        splitPolicyList(args["blue"].as<std::string>(), "--blue");
+    const std::vector<std::string> seconds =
+        splitPolicyList(args["yellow"].as<std::string>(), "--yellow");
+    const GameCount count = parseGameCount(args);
+    TournamentSettings base;
+    base.games = count.automatic ? count.pilot : count.games;
+    base.seed = args["seed"].as<std::uint64_t>();
+    base.duration = args["duration"].as<double>();
+    base.vision_noise = args["vision-noise"].as<double>();
+    base.heading_noise = args["heading-noise"].as<double>();
+    // Every pairing of a --blue spec with a --yellow spec, except a spec against itself.
+    std::vector<TournamentSettings> pairings;
+    for (const auto& a : firsts) {
+      for (const auto& b : seconds) {
+        if (a == b && (firsts.size() > 1 || seconds.size() > 1)) continue;
+        TournamentSettings s = base;
+        s.first = a;
+        s.second = b;
+        validate(s);
+        pairings.push_back(s);
+      }
+    }
+    if (pairings.empty()) throw UsageError("no pairing: every --blue spec is its --yellow spec");
     const int jobs = args["jobs"].as<int>();
     if (jobs < 1) throw UsageError("--jobs must be >= 1");
     const Shard shard = args.count("shard") ? parseShard(args["shard"].as<std::string>()) : Shard{};
-    const std::string out = args["out"].as<std::string>();
-    prepareOutput(out);
-
-    const std::vector<int> indices = shardGames(s.games, shard);
-    if (indices.empty()) {
-      std::cerr << "vsss tournament: shard " << shard.index << "/" << shard.count << " of "
-                << s.games << " games is empty\n";
+    if (count.automatic && !count.sd && shard.count > 1) {
+      throw UsageError(
+          "--games auto with --shard needs --sd: every shard must plan the same games");
     }
-    Progress progress(s, indices.size());
-    const std::vector<GameRecord> games =
-        playGames(s, indices, jobs, [&](const GameRecord& g) { progress(g); });
-    const double wall = progress.elapsed();
-    writeTournament(out, s, shard, games, RunInfo{jobs, wall});
+    const std::string out = args["out"].as<std::string>();
+    const bool several = pairings.size() > 1;
+    std::vector<std::string> dirs;
+    for (std::size_t k = 0; k < pairings.size(); ++k) {
+      dirs.push_back(
+          several ? pairingDirName(static_cast<int>(k), pairings[k].first, pairings[k].second)
+                  : "");
+      prepareOutput(several ? (std::filesystem::path(out) / dirs.back()).string() : out);
+    }
 
-    double simulated = 0.0;  // s
-    for (const auto& g : games) simulated += g.time;
-    std::cout << summaryLine(s, summarize(games)) << "\n";
-    std::printf("%.1f s wall on %d job(s): %.1f games/min, %.0f simulated s per wall s -> %s\n",
-                wall, jobs, wall > 0 ? 60.0 * games.size() / wall : 0.0,
-                wall > 0 ? simulated / wall : 0.0,
-                (std::filesystem::path(out) / "report.md").string().c_str());
+    std::vector<PairingResult> results;
+    for (std::size_t k = 0; k < pairings.size(); ++k) {
+      const std::string dir = several ? (std::filesystem::path(out) / dirs[k]).string() : out;
+      if (several) {
+        std::fprintf(stderr, "vsss tournament: pairing %zu/%zu: %s vs %s\n", k + 1, pairings.size(),
+                     pairings[k].first.c_str(), pairings[k].second.c_str());
+      }
+      const Played p = playPairing(pairings[k], count, shard, jobs);
+      writeTournament(dir, p.settings, shard, p.games, RunInfo{jobs, p.wall});
+      double simulated = 0.0;  // s
+      for (const auto& g : p.games) simulated += g.time;
+      const TournamentSummary summary = summarize(p.games);
+      std::cout << summaryLine(p.settings, summary) << "\n";
+      std::printf("%.1f s wall on %d job(s): %.1f games/min, %.0f simulated s per wall s -> %s\n",
+                  p.wall, jobs, p.wall > 0 ? 60.0 * p.games.size() / p.wall : 0.0,
+                  p.wall > 0 ? simulated / p.wall : 0.0,
+                  (std::filesystem::path(dir) / "report.md").string().c_str());
+      results.push_back({dirs[k], p.settings, summary});
+    }
+    if (several) {
+      writePairingsReport(out, results, commandText(argc, argv));
+      std::printf("%zu pairings -> %s\n", results.size(),
+                  (std::filesystem::path(out) / "report.md").string().c_str());
+    }
     return kExitOk;
   });
 }

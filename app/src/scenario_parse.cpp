@@ -240,7 +240,7 @@ void readStart(const Reader& r, const YAML::Node& n, Scenario& s) {
     for (const auto& kv : roles) {
       const sim::Team t = r.team(kv.first);
       TeamSetup& team = s.teams[sim::index(t)];
-      if (team.policy != "bt" && team.policy != "fsm") {
+      if (!isCoachedPolicy(team.policy)) {
         r.fail(kv.first, "starting roles need a bt or fsm team");
       }
       if (!kv.second.IsSequence() || kv.second.size() != 3) {
@@ -326,7 +326,7 @@ Condition readCondition(const Reader& r, const YAML::Node& n, const std::string&
   auto coachedTeam = [&](const YAML::Node& at) {
     const sim::Team t = r.team(at);
     const std::string& p = s.team(t).policy;
-    if (p != "bt" && p != "fsm")
+    if (!isCoachedPolicy(p))
       r.fail(at, "the " + std::string(sim::toString(t)) + " team (" + p + ") has no coach");
     return t;
   };

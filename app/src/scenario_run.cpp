@@ -17,10 +17,7 @@ using K = Condition::Kind;
 
 std::unique_ptr<sim::TeamPolicy> policyFor(const TeamSetup& t) {
   if (t.policy == "scripted") return std::make_unique<sim::ScriptedPolicy>(t.script);
-  if (t.policy == "bt" && !t.tree.empty()) {
-    return std::make_unique<strategy::CoachedTeam>(
-        std::make_unique<strategy::BtCoach>(strategy::PredicateParams{}, t.tree));
-  }
+  if (t.policy == "bt" && !t.tree.empty()) return makePolicy("bt:" + t.tree);
   return makePolicy(t.policy);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <boost/math/distributions/non_central_t.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
@@ -78,6 +79,69 @@ TTest oneSampleTTest(const std::vector<double>& x, double mu0, double confidence
     r.p_greater = equal ? 1.0 : (r.mean > mu0 ? 0.0 : 1.0);
   }
   return r;
+}
+
+namespace {
+
+void checkPowerArgs(double sd, double alpha, double power) {
+  if (!(sd >= 0.0)) throw std::invalid_argument("the sd must be >= 0");
+  if (!(alpha > 0.0 && alpha < 1.0)) throw std::invalid_argument("alpha must be in (0, 1)");
+  if (!(power > 0.0 && power < 1.0)) throw std::invalid_argument("power must be in (0, 1)");
+}
+
+double normalQuantile(double p) {
+  return boost::math::quantile(boost::math::normal(), p);
+}
+
+}  // namespace
+
+double tTestPower(double effect, double sd, long n, double alpha) {
+  checkPowerArgs(sd, alpha, 0.5);
+  if (n < 2) throw std::invalid_argument("a t-test needs at least two values");
+  if (!(sd > 0.0)) throw std::invalid_argument("the sd must be > 0");
+  const double df = static_cast<double>(n - 1);
+  const double ncp = std::fabs(effect) * std::sqrt(static_cast<double>(n)) / sd;
+  const double crit =
+      boost::math::quantile(boost::math::complement(boost::math::students_t(df), alpha / 2.0));
+  if (ncp == 0.0) return alpha;
+  // Beyond a few thousand degrees of freedom the noncentral t is the normal to 4 digits and
+  // Boost's series gets slow: use the normal there.
+  if (df > 5000.0) {
+    const boost::math::normal z;
+    return boost::math::cdf(boost::math::complement(z, crit - ncp)) +
+           boost::math::cdf(z, -crit - ncp);
+  }
+  const boost::math::non_central_t t(df, ncp);
+  return boost::math::cdf(boost::math::complement(t, crit)) + boost::math::cdf(t, -crit);
+}
+
+std::optional<long> valuesNeeded(double effect, double sd, double alpha, double power, long cap) {
+  checkPowerArgs(sd, alpha, power);
+  if (effect == 0.0) return std::nullopt;
+  if (sd == 0.0) return 2;
+  // The normal approximation, then the exact count nearby (the t needs a few more values).
+  const double z = normalQuantile(1.0 - alpha / 2.0) + normalQuantile(power);
+  const double approx = std::ceil(std::pow(z * sd / std::fabs(effect), 2.0));
+  if (approx > static_cast<double>(cap)) return std::nullopt;
+  long n = std::max(2L, static_cast<long>(approx));
+  while (n > 2 && tTestPower(effect, sd, n - 1, alpha) >= power) --n;
+  while (tTestPower(effect, sd, n, alpha) < power) {
+    if (++n > cap) return std::nullopt;
+  }
+  return n;
+}
+
+double detectableEffect(double sd, long n, double alpha, double power) {
+  checkPowerArgs(sd, alpha, power);
+  if (n < 2) throw std::invalid_argument("a t-test needs at least two values");
+  if (sd == 0.0) return 0.0;
+  // Bisection on the effect: power grows with it.
+  double low = 0.0, high = 10.0 * sd;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = (low + high) / 2.0;
+    (tTestPower(mid, sd, n, alpha) >= power ? high : low) = mid;
+  }
+  return high;
 }
 
 Interval wilsonInterval(std::size_t successes, std::size_t n, double confidence) {

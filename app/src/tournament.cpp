@@ -87,11 +87,46 @@ sim::PolicyCounters countersFrom(const Json& j) {
           j.at("placements_rejected").get<int>(), j.at("fouls_conceded").get<int>()};
 }
 
+Json teamStatsJson(const sim::TeamStatistics& t) {
+  return {{"shots_on_target", t.shots_on_target},
+          {"saves", t.saves},
+          {"possession", t.possession},
+          {"robot_speed_sum", t.robot_speed_sum},
+          {"own_third", t.own_third}};
+}
+
+sim::TeamStatistics teamStatsFrom(const Json& j) {
+  return {j.at("shots_on_target").get<int>(), j.at("saves").get<int>(),
+          j.at("possession").get<double>(), j.at("robot_speed_sum").get<double>(),
+          j.at("own_third").get<double>()};
+}
+
+Json statsJson(const sim::MatchStatistics& m) {
+  return {{"ticks", m.ticks},
+          {"play_ticks", m.play_ticks},
+          {"dt", m.dt},
+          {"ball_speed_sum", m.ball_speed_sum},
+          {"middle_third", m.middle_third},
+          {"blue", teamStatsJson(m.team[0])},
+          {"yellow", teamStatsJson(m.team[1])}};
+}
+
+sim::MatchStatistics statsFrom(const Json& j) {
+  sim::MatchStatistics m;
+  m.ticks = j.at("ticks").get<std::int64_t>();
+  m.play_ticks = j.at("play_ticks").get<std::int64_t>();
+  m.dt = j.at("dt").get<double>();
+  m.ball_speed_sum = j.at("ball_speed_sum").get<double>();
+  m.middle_third = j.at("middle_third").get<double>();
+  m.team = {teamStatsFrom(j.at("blue")), teamStatsFrom(j.at("yellow"))};
+  return m;
+}
+
 }  // namespace
 
-void validate(const TournamentSettings& s) {
-  makePolicy(s.first);  // throws UsageError naming the known policies
-  makePolicy(s.second);
+void validate(TournamentSettings& s) {
+  s.first_info = describePolicy(s.first);  // throws UsageError naming the known policies
+  s.second_info = describePolicy(s.second);
   if (s.games < 1) throw UsageError("--games must be >= 1");
   if (!(s.duration > 0.0)) throw UsageError("--duration must be > 0");
   if (!(s.vision_noise >= 0.0)) throw UsageError("--vision-noise must be >= 0");
@@ -160,6 +195,10 @@ GameRecord playGame(const TournamentSettings& s, const GamePlan& plan) {
   const bool first_blue = plan.first_colour == sim::Team::Blue;
   g.blue = first_blue ? s.first : s.second;
   g.yellow = first_blue ? s.second : s.first;
+  const PolicyInfo& blue = first_blue ? s.first_info : s.second_info;
+  const PolicyInfo& yellow = first_blue ? s.second_info : s.first_info;
+  g.tree = {blue.tree, yellow.tree};
+  g.tree_hash = {blue.tree_hash, yellow.tree_hash};
   sim::Match match(matchConfig(s, plan), makePolicy(g.blue), makePolicy(g.yellow));
   const sim::MatchResult r = match.run();
   g.score = r.score;
@@ -170,6 +209,7 @@ GameRecord playGame(const TournamentSettings& s, const GamePlan& plan) {
   g.time = r.time;
   g.finished = r.finished;
   g.final_hash = r.final_hash;
+  g.stats = r.statistics;
   return g;
 }
 
@@ -238,8 +278,16 @@ std::string gameToJson(const GameRecord& g) {
       {"time", g.time},
       {"finished", g.finished},
       {"hash", hex64(g.final_hash)},
+      {"stats", statsJson(g.stats)},
   };
-  return j.dump();
+  Json out = j;
+  Json trees = Json::object();
+  for (int c = 0; c < sim::kTeams; ++c) {
+    if (g.tree[c].empty()) continue;
+    trees[c == 0 ? "blue" : "yellow"] = {{"file", g.tree[c]}, {"hash", g.tree_hash[c]}};
+  }
+  if (!trees.empty()) out["trees"] = trees;
+  return out.dump();
 }
 
 GameRecord gameFromJson(const std::string& line) {
@@ -273,6 +321,14 @@ GameRecord gameFromJson(const std::string& line) {
     g.time = j.at("time").get<double>();
     g.finished = j.at("finished").get<bool>();
     g.final_hash = parseHex64(j.at("hash").get<std::string>());
+    if (j.contains("stats")) g.stats = statsFrom(j.at("stats"));
+    if (j.contains("trees")) {
+      for (const auto& [key, tree] : j.at("trees").items()) {
+        const int c = sim::index(teamFromString(key));
+        g.tree[c] = tree.at("file").get<std::string>();
+        g.tree_hash[c] = tree.at("hash").get<std::string>();
+      }
+    }
     if (j.at("difference").get<int>() != g.difference()) {
       throw std::invalid_argument("'difference' disagrees with the score");
     }

@@ -17,6 +17,29 @@ namespace {
 using Json = nlohmann::ordered_json;
 constexpr const char* kManifestFormat = "vsss-tournament/1";
 
+// What a spec stood for; only the BT coaches have a tree.
+Json infoJson(const PolicyInfo& p) {
+  Json j = {{"spec", p.spec}, {"name", p.name}, {"variant", p.variant}, {"coached", p.coached}};
+  if (!p.tree.empty()) {
+    j["tree"] = p.tree;
+    j["tree_hash"] = p.tree_hash;
+  }
+  return j;
+}
+
+PolicyInfo infoFrom(const Json& j) {
+  PolicyInfo p;
+  p.spec = j.at("spec").get<std::string>();
+  p.name = j.at("name").get<std::string>();
+  p.variant = j.at("variant").get<std::string>();
+  p.coached = j.at("coached").get<bool>();
+  if (j.contains("tree")) {
+    p.tree = j.at("tree").get<std::string>();
+    p.tree_hash = j.at("tree_hash").get<std::string>();
+  }
+  return p;
+}
+
 Json settingsJson(const TournamentSettings& s) {
   return {{"first", s.first},
           {"second", s.second},
@@ -24,7 +47,9 @@ Json settingsJson(const TournamentSettings& s) {
           {"seed", s.seed},
           {"duration", s.duration},
           {"vision_noise", s.vision_noise},
-          {"heading_noise", s.heading_noise}};
+          {"heading_noise", s.heading_noise},
+          {"first_policy", infoJson(s.first_info)},
+          {"second_policy", infoJson(s.second_info)}};
 }
 
 TournamentSettings settingsFrom(const Json& j) {
@@ -36,6 +61,8 @@ TournamentSettings settingsFrom(const Json& j) {
   s.duration = j.at("duration").get<double>();
   s.vision_noise = j.at("vision_noise").get<double>();
   s.heading_noise = j.at("heading_noise").get<double>();
+  if (j.contains("first_policy")) s.first_info = infoFrom(j.at("first_policy"));
+  if (j.contains("second_policy")) s.second_info = infoFrom(j.at("second_policy"));
   return s;
 }
 
@@ -110,6 +137,16 @@ TournamentDir readTournament(const std::string& dir) {
       throw std::invalid_argument(where + ": game " + std::to_string(g.plan.index) +
                                   " was not planned from this manifest's settings");
     }
+    const bool first_blue = g.plan.first_colour == sim::Team::Blue;
+    for (int c = 0; c < sim::kTeams; ++c) {
+      const PolicyInfo& info =
+          (c == 0) == first_blue ? t.settings.first_info : t.settings.second_info;
+      if (g.tree_hash[c] != info.tree_hash) {
+        throw std::invalid_argument(where + ": game " + std::to_string(g.plan.index) +
+                                    " was played with another tree than the manifest's (" +
+                                    info.tree + ", hash " + info.tree_hash + ")");
+      }
+    }
     t.games.push_back(std::move(g));
   }
   if (t.games.size() != expected.size()) {
@@ -125,8 +162,11 @@ TournamentDir mergeShards(const std::vector<TournamentDir>& shards) {
   std::set<int> seen;
   for (const auto& s : shards) {
     if (!(s.settings == head.settings)) {
+      const bool trees = s.settings.first_info.tree_hash != head.settings.first_info.tree_hash ||
+                         s.settings.second_info.tree_hash != head.settings.second_info.tree_hash;
       throw std::invalid_argument(s.path + " is from another tournament than " + head.path +
-                                  " (different policies, seed or settings)");
+                                  (trees ? " (a tree file changed: its hash differs)"
+                                         : " (different policies, seed or settings)"));
     }
     if (s.shard.count != head.shard.count) {
       throw std::invalid_argument(s.path + " is shard " + shardText(s.shard) + " but " + head.path +

@@ -1,8 +1,10 @@
 // A tournament's summary.json, report.md, report.html and goal-difference histogram. The two
 // reports are rendered from one document model, so they always say the same thing.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <variant>
 
@@ -42,10 +44,20 @@ std::vector<double> differences() {
 }
 }  // namespace paper
 
+// printf into a string of any length.
 std::string fmt(const char* format, auto... args) {
-  char text[128];
-  std::snprintf(text, sizeof text, format, args...);
+  const int n = std::snprintf(nullptr, 0, format, args...);
+  if (n <= 0) return "";
+  std::string text(static_cast<std::size_t>(n) + 1, '\0');
+  std::snprintf(text.data(), text.size(), format, args...);
+  text.resize(static_cast<std::size_t>(n));
   return text;
+}
+
+// The games the first power row needs (the observed difference), or -1.
+long neededForObserved(const TournamentSummary& r) {
+  if (r.power.rows.empty() || !r.power.rows.front().games) return -1;
+  return *r.power.rows.front().games;
 }
 
 std::string percent(double ratio) {
@@ -97,6 +109,86 @@ std::string commandLine(const TournamentSettings& s, const Shard& shard) {
   return c;
 }
 
+std::string meanSd(const Moments& m, const char* format = "%.2f") {
+  return fmt(format, m.mean) + " (" + fmt(format, m.sd) + ")";
+}
+
+// One sentence on what a spec stands for, naming a tree by file and hash.
+std::string describeInfo(const PolicyInfo& p) {
+  std::string text = "`" + p.spec + "`";
+  if (!p.tree.empty()) {
+    text += ": the BT coach on " + std::string(p.variant.empty() ? "the paper's tree " : "") + "`" +
+            p.tree + "` (FNV-1a " + p.tree_hash + ")";
+  } else if (p.name == "fsm") {
+    text += p.variant.empty() ? ": the paper's FSM (one transition per tick)"
+                              : ": the FSM with `" + p.variant + "`";
+  }
+  return text;
+}
+
+std::string gamesText(const std::optional<long>& n) {
+  return n ? std::to_string(*n) : std::string("- (no effect to detect)");
+}
+
+Section gameStatisticsSection(const std::string& a, const std::string& b,
+                              const TournamentSummary& r) {
+  const GameStatistics& g = r.stats;
+  const std::string none = "-";
+  Section sec{"Game statistics (per game: mean (sd))", {}};
+  auto both = [&](const std::array<Moments, 2>& m, const char* format = "%.2f") {
+    return std::vector<std::string>{meanSd(m[0], format), meanSd(m[1], format)};
+  };
+  Table t{{"", a, b, "Both teams"}, {}};
+  auto row = [&](const std::string& what, std::vector<std::string> teams, std::string all) {
+    t.rows.push_back({what, teams[0], teams[1], std::move(all)});
+  };
+  row("Goals", both(g.team_goals), meanSd(g.goals));
+  row("Shots on target", both(g.shots_on_target), none);
+  row("Saves", both(g.saves), none);
+  row("Possession (share of the time someone had touched the ball)", both(g.possession, "%.3f"),
+      none);
+  row("Mean robot speed in play, m/s", both(g.robot_speed, "%.3f"), none);
+  row("Free balls", {none, none}, meanSd(g.free_balls));
+  row("Penalty kicks", {none, none}, meanSd(g.penalty_kicks));
+  row("Goal kicks", {none, none}, meanSd(g.goal_kicks));
+  row("Ball in play, fraction of the game", {none, none}, meanSd(g.ball_in_play, "%.3f"));
+  row("Time in play, s", {none, none}, meanSd(g.play_time, "%.1f"));
+  row("Mean ball speed in play, m/s", {none, none}, meanSd(g.ball_speed, "%.3f"));
+  row("Ball in " + a + "'s defensive third, s", {none, none}, meanSd(g.ball_in_third[0], "%.1f"));
+  row("Ball in the middle third, s", {none, none}, meanSd(g.ball_in_third[1], "%.1f"));
+  row("Ball in " + a + "'s attacking third, s", {none, none}, meanSd(g.ball_in_third[2], "%.1f"));
+  sec.blocks.push_back(std::move(t));
+  sec.blocks.push_back(Paragraph{
+      fmt("The paper's games had 1.33 goals per game; these had %.2f. docs/TOURNAMENT.md "
+          "defines each statistic (a shot on target: the ball, last touched by the shooter's "
+          "team, moving at >= 0.25 m/s on a straight path into the goal within 1 s; a save: "
+          "the defending team's touch ending such a shot).",
+          g.goals.mean)});
+  return sec;
+}
+
+Section powerSection(const TournamentSummary& r) {
+  Section sec{"Power: games needed", {}};
+  const PowerAnalysis& p = r.power;
+  if (p.rows.empty()) {
+    sec.blocks.push_back(Paragraph{"Needs at least two games."});
+    return sec;
+  }
+  Table t{{"Mean goal difference to detect", "Games needed", "This run's games"}, {}};
+  for (const PowerRow& row : p.rows) {
+    t.rows.push_back({fmt("%.3f", row.effect) + (row.observed ? " (observed)" : ""),
+                      gamesText(row.games), std::to_string(r.games)});
+  }
+  sec.blocks.push_back(std::move(t));
+  sec.blocks.push_back(Paragraph{
+      fmt("For a two-sided one-sample t-test of the goal difference at 5 %% with 80 %% power, "
+          "from the observed sd of %.3f goals (the noncentral t; docs/TOURNAMENT.md#power). "
+          "With %d games the smallest difference detected with 80 %% power is %.3f goals per game. "
+          "`--games auto --effect E` plays the games needed for E.",
+          p.sd, r.games, p.detectable)});
+  return sec;
+}
+
 Document buildReport(const TournamentSettings& s, const Shard& shard, const TournamentSummary& r,
                      const std::optional<std::string>& no_plot) {
   const std::string a = label(s, 0), b = label(s, 1);
@@ -120,6 +212,11 @@ Document buildReport(const TournamentSettings& s, const Shard& shard, const Tour
       "'s point of view, whatever colour it wears: the policies swap colours inside each pair "
       "of games and the starting sides alternate between pairs. Reproduce with `" +
       commandLine(s, shard) + "`."});
+  for (const PolicyInfo* info : {&s.first_info, &s.second_info}) {
+    if (!info->spec.empty() && (!info->tree.empty() || !info->variant.empty())) {
+      intro.blocks.push_back(Paragraph{describeInfo(*info) + "."});
+    }
+  }
   if (vs_paper) {
     intro.blocks.push_back(Paragraph{
         "The paper's column is its experiment: 250 games of 10 minutes of the BT-based team "
@@ -242,6 +339,9 @@ Document buildReport(const TournamentSettings& s, const Shard& shard, const Tour
   }
   d.sections.push_back(std::move(diff));
 
+  d.sections.push_back(powerSection(r));
+  d.sections.push_back(gameStatisticsSection(a, b, r));
+
   Section checks{"Fairness and referee checks", {}};
   checks.blocks.push_back(Table{{"Games of " + a, "Games", "Mean goal difference"},
                                 {{"wearing blue", std::to_string(r.games_by_colour[0]),
@@ -353,6 +453,56 @@ Json ratioJson(int count, int games, const Interval& ci) {
           {"wilson95", {ci.low, ci.high}}};
 }
 
+Json momentsJson(const Moments& m) {
+  return {{"mean", m.mean}, {"sd", m.sd}};
+}
+
+Json pairJson(const std::array<Moments, 2>& m) {
+  return {{"first", momentsJson(m[0])}, {"second", momentsJson(m[1])}};
+}
+
+Json gameStatisticsJson(const GameStatistics& g) {
+  return {{"goals", momentsJson(g.goals)},
+          {"team_goals", pairJson(g.team_goals)},
+          {"shots_on_target", pairJson(g.shots_on_target)},
+          {"saves", pairJson(g.saves)},
+          {"possession", pairJson(g.possession)},
+          {"robot_speed", pairJson(g.robot_speed)},
+          {"free_balls", momentsJson(g.free_balls)},
+          {"penalty_kicks", momentsJson(g.penalty_kicks)},
+          {"goal_kicks", momentsJson(g.goal_kicks)},
+          {"ball_in_play", momentsJson(g.ball_in_play)},
+          {"play_time", momentsJson(g.play_time)},
+          {"ball_speed", momentsJson(g.ball_speed)},
+          {"ball_in_third",
+           {{"first_defensive", momentsJson(g.ball_in_third[0])},
+            {"middle", momentsJson(g.ball_in_third[1])},
+            {"first_attacking", momentsJson(g.ball_in_third[2])}}}};
+}
+
+Json powerJson(const PowerAnalysis& p) {
+  Json rows = Json::array();
+  for (const PowerRow& r : p.rows) {
+    rows.push_back({{"effect", r.effect},
+                    {"observed", r.observed},
+                    {"games_needed", r.games ? Json(*r.games) : Json(nullptr)}});
+  }
+  return {{"alpha", 0.05},
+          {"power", 0.8},
+          {"sd", p.sd},
+          {"detectable_effect", p.rows.empty() ? Json(nullptr) : Json(p.detectable)},
+          {"rows", rows}};
+}
+
+Json policyJson(const PolicyInfo& p) {
+  Json j = {{"spec", p.spec}};
+  if (!p.tree.empty()) {
+    j["tree"] = p.tree;
+    j["tree_hash"] = p.tree_hash;
+  }
+  return j;
+}
+
 Json summaryJson(const TournamentSettings& s, const Shard& shard, const TournamentSummary& r,
                  double simulated, const std::optional<RunInfo>& run) {
   Json histogram = Json::object();
@@ -407,6 +557,9 @@ Json summaryJson(const TournamentSettings& s, const Shard& shard, const Tourname
         {"free_balls", r.fouls.free_balls}}},
       {"annulled_goals", r.annulled_goals},
       {"unfinished_games", r.unfinished},
+      {"policies", {{"first", policyJson(s.first_info)}, {"second", policyJson(s.second_info)}}},
+      {"power", powerJson(r.power)},
+      {"game_statistics", gameStatisticsJson(r.stats)},
   };
   if (run) {  // wall-clock facts: they differ between runs, unlike everything above
     const double wall = run->wall_seconds > 0.0 ? run->wall_seconds : 1e-9;
@@ -419,6 +572,105 @@ Json summaryJson(const TournamentSettings& s, const Shard& shard, const Tourname
 }
 
 }  // namespace
+
+std::string pairingVerdict(const TournamentSettings& s, const TournamentSummary& r) {
+  const std::string a = label(s, 0), b = label(s, 1);
+  if (!r.ttest) return "Too few games for a test.";
+  const TTest& x = *r.ttest;
+  const long needed = neededForObserved(r);
+  if (x.p_two_sided < 0.05) {
+    return fmt("%s scored %.2f goals per game %s than %s: significant at 5 %%.", a.c_str(),
+               std::fabs(x.mean), x.mean > 0 ? "more" : "fewer", b.c_str());
+  }
+  std::string text =
+      fmt("No significant difference at 5 %% (the interval includes 0); %d games detect only "
+          "differences of %.2f goals or more with 80 %% power",
+          r.games, r.power.detectable);
+  if (needed > 0) {
+    text += fmt(", and the observed %.2f would need about %ld games.", std::fabs(x.mean), needed);
+  } else {
+    text += ".";
+  }
+  return text;
+}
+
+std::string pairingDirName(int index, const std::string& first, const std::string& second) {
+  auto slug = [](const std::string& spec) {
+    std::string name = spec, variant;
+    const auto colon = spec.find(':');
+    if (colon != std::string::npos) {
+      name = spec.substr(0, colon);
+      variant = spec.substr(colon + 1);
+      // A tree file is named by its stem.
+      if (name == "bt") variant = std::filesystem::path(variant).stem().string();
+    }
+    std::string out = variant.empty() ? name : name + "-" + variant;
+    for (char& c : out) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '-';
+    }
+    return out;
+  };
+  return fmt("%02d-", index) + slug(first) + "-vs-" + slug(second);
+}
+
+void writePairingsReport(const std::string& dir, const std::vector<PairingResult>& pairings,
+                         const std::string& command) {
+  Document d;
+  d.title = "Tournament: " + std::to_string(pairings.size()) + " pairings";
+  Section intro{"Setup", {}};
+  intro.blocks.push_back(Paragraph{
+      "Each row is a complete tournament (its directory holds its games, report and plot), "
+      "from the first policy's point of view; the pairings share the tournament seed, so game i "
+      "of every pairing starts from the same seed, colours and sides. Reproduce with `" +
+      command + "`."});
+  std::set<std::string> described;
+  for (const auto& p : pairings) {
+    for (const PolicyInfo* info : {&p.settings.first_info, &p.settings.second_info}) {
+      if (described.insert(info->spec).second)
+        intro.blocks.push_back(Paragraph{describeInfo(*info) + "."});
+    }
+  }
+  d.sections.push_back(std::move(intro));
+
+  Section results{"Goal difference per game", {}};
+  Table t{{"Policy", "Opponent", "Games", "Mean goal difference", "95 % CI", "p (two-sided)",
+           "Games for 80 % power", "What it shows"},
+          {}};
+  Json rows = Json::array();
+  for (const auto& p : pairings) {
+    const TournamentSummary& r = p.summary;
+    const std::string ci = r.ttest ? interval(r.ttest->ci, false) : "-";
+    const std::string pv = r.ttest ? pValue(r.ttest->p_two_sided) : "-";
+    const long needed = neededForObserved(r);
+    const std::string verdict = pairingVerdict(p.settings, r);
+    t.rows.push_back({"`" + p.settings.first + "`", "`" + p.settings.second + "`",
+                      std::to_string(r.games), fmt("%+.3f", r.difference_mean), ci, pv,
+                      needed > 0 ? std::to_string(needed) : "-", verdict});
+    rows.push_back({{"dir", p.dir},
+                    {"first", policyJson(p.settings.first_info)},
+                    {"second", policyJson(p.settings.second_info)},
+                    {"games", r.games},
+                    {"mean_difference", r.difference_mean},
+                    {"sd", r.difference_sd},
+                    {"ci95", r.ttest ? Json({r.ttest->ci.low, r.ttest->ci.high}) : Json(nullptr)},
+                    {"p_two_sided", r.ttest ? Json(r.ttest->p_two_sided) : Json(nullptr)},
+                    {"games_for_80_percent_power", needed > 0 ? Json(needed) : Json(nullptr)},
+                    {"goals_per_game", r.stats.goals.mean},
+                    {"verdict", verdict}});
+  }
+  results.blocks.push_back(std::move(t));
+  results.blocks.push_back(Paragraph{
+      "Games for 80 % power: the games a two-sided t-test at 5 % needs to detect the observed "
+      "mean difference with 80 % power, from the observed sd. Each pairing's own report gives "
+      "the same for 0.1, 0.2 and 0.5 goals and its game statistics."});
+  d.sections.push_back(std::move(results));
+
+  const std::filesystem::path out(dir);
+  const Json j = {{"format", "vsss-pairings/1"}, {"command", command}, {"pairings", rows}};
+  writeTextFile(out / "pairings.json", j.dump(2) + "\n");
+  writeTextFile(out / "report.md", markdown(d));
+  writeTextFile(out / "report.html", html(d));
+}
 
 std::string summaryLine(const TournamentSettings& s, const TournamentSummary& r) {
   const double n = r.games > 0 ? r.games : 1;

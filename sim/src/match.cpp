@@ -40,7 +40,8 @@ Match::Match(const MatchConfig& config, std::unique_ptr<TeamPolicy> blue,
                config.first_kickoff ? *config.first_kickoff : drawFirstKickoff(config.seed)),
       policies_{std::move(blue), std::move(yellow)},
       vision_rng_{Rng(streamSeed(config.seed, 1)), Rng(streamSeed(config.seed, 2))},
-      record_(config.record) {
+      record_(config.record),
+      statistics_(config.field, config.sim) {
   if (!policies_[0] || !policies_[1]) throw std::invalid_argument("a match needs two policies");
   if (config.vision.latency_ticks < 0 || config.vision.position_sd < 0 ||
       config.vision.heading_sd < 0) {
@@ -97,6 +98,7 @@ Observation Match::observe(Team team) {
 
 void Match::step() {
   if (finished()) return;
+  const bool playing = referee_.phase() == Phase::Playing;  // this tick's play, for statistics
   Commands commands{};
   for (Team t : {Team::Blue, Team::Yellow}) {
     const Observation obs = observe(t);
@@ -108,6 +110,7 @@ void Match::step() {
     commands[index(t)] = c;
   }
   const StepEvents events = world_.step(commands);
+  statistics_.add(world_.state(), playing);
   seen_.push_back(world_.state());
   while (static_cast<int>(seen_.size()) > config_.vision.latency_ticks + 1) seen_.pop_front();
   apply(referee_.update(world_, events));
@@ -204,6 +207,7 @@ MatchResult Match::result() const {
   r.time = world_.state().time;
   r.finished = finished();
   r.final_hash = hashState(world_.state());
+  r.statistics = statistics_.statistics();
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "coach_tree_xml.h"  // generated: kCoachTreeXml
 #include "vsss/strategy/formation.h"
@@ -149,8 +150,10 @@ void BtCoach::registerNodes(bt::Factory& f, BtCoach* coach) {
        Role::Wingback, SwapKind::GoalkeeperWingback);
 }
 
-BtCoach::BtCoach(const PredicateParams& p, const std::string& tree_file) : Coach(p) {
+BtCoach::BtCoach(const PredicateParams& p, const std::string& tree_file, const ExtraNodes& extra)
+    : Coach(p) {
   registerNodes(factory_, this);
+  if (extra) extra(factory_, *this);
   if (tree_file.empty()) {
     factory_.registerBehaviorTreeFromText(kCoachTreeXml, "strategy/trees/coach.xml");
   } else {
@@ -165,6 +168,11 @@ BtCoach::BtCoach(const PredicateParams& p, const std::string& tree_file) : Coach
   referee_pending_ = bb.ref<bool>("referee_pending");
   referee_pending_.set(false);
   last_results_.assign(tree_.nodes().size(), Status::Idle);
+}
+
+const sim::Observation& BtCoach::observation() const {
+  if (obs_ == nullptr) throw std::logic_error("BtCoach::observation() outside a tick");
+  return *obs_;
 }
 
 std::string BtCoach::teamState() const {

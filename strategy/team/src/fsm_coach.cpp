@@ -1,5 +1,7 @@
 #include "vsss/strategy/fsm_coach.h"
 
+#include <stdexcept>
+
 #include "vsss/strategy/formation.h"
 
 namespace vsss::strategy {
@@ -26,47 +28,119 @@ std::string_view toString(FsmState s) {
   return "?";
 }
 
-const std::vector<FsmCoach::Transition>& FsmCoach::transitions() {
+int FsmCoach::Machine::addState(std::string name, bool attacking) {
+  states.push_back({std::move(name), attacking});
+  return static_cast<int>(states.size()) - 1;
+}
+
+int FsmCoach::Machine::state(std::string_view name) const {
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (states[i].name == name) return static_cast<int>(i);
+  }
+  throw std::invalid_argument("the FSM has no state '" + std::string(name) + "'");
+}
+
+FsmCoach::Machine FsmCoach::paperMachine() {
   using S = FsmState;
-  using F = FsmCoach;
-  static const std::vector<Transition> table = {
-      {S::TwoStrikersAttack, S::Defense, &F::endAttack, &F::toDefense, "attack ends"},
-      {S::TwoStrikersAttack, S::Attack, &F::leaveTwo, &F::fromTwoStrikers, "leave two strikers"},
-      {S::PenaltyAttack, S::Defense, &F::endAttack, &F::toDefense, "attack ends"},
-      {S::PenaltyAttack, S::Attack, &F::endPenalty, &F::kickerToStriker, "penalty kicked"},
-      {S::PenaltyDefense, S::Attack, &F::endDefense, &F::toAttack, "defense ends"},
-      {S::PenaltyDefense, S::Defense, &F::endPenalty, &F::defenderToKeeper, "penalty defended"},
-      {S::Attack, S::Defense, &F::endAttack, &F::toDefense, "attack ends"},
-      {S::Attack, S::SwapStrikerAssistant, &F::swapSA, &F::doSwapSA, "swap striker and assistant"},
-      {S::SwapStrikerAssistant, S::Attack, &F::swapSADone, &F::nothing, "swap done"},
-      {S::Defense, S::Attack, &F::endDefense, &F::toAttack, "defense ends"},
-      {S::Defense, S::SwapFullbackWingback, &F::swapFW, &F::doSwapFW, "swap fullback and wingback"},
-      {S::Defense, S::SwapGoalkeeperWingback, &F::swapGW, &F::doSwapGW,
-       "swap goalkeeper and wingback"},
-      {S::SwapFullbackWingback, S::Defense, &F::swapFWDone, &F::nothing, "swap done"},
-      {S::SwapGoalkeeperWingback, S::Defense, &F::swapGWDone, &F::nothing, "swap done"},
+  Machine m;
+  for (S s : {S::TwoStrikersAttack, S::Attack, S::Defense, S::PenaltyAttack, S::PenaltyDefense,
+              S::SwapStrikerAssistant, S::SwapFullbackWingback, S::SwapGoalkeeperWingback}) {
+    const bool attacking = s == S::TwoStrikersAttack || s == S::Attack || s == S::PenaltyAttack ||
+                           s == S::SwapStrikerAssistant;
+    m.addState(std::string(toString(s)), attacking);
+  }
+  using Pred = bool (Predicates::*)(const sim::Observation&, const CoachState&) const;
+  // A guard from a shared predicate, or from its negation.
+  auto when = [](Pred p) {
+    return [p](const FsmCoach& c, const sim::Observation& o) {
+      return (c.predicates_.*p)(o, c.state_);
+    };
   };
-  return table;
+  auto unless = [](Pred p) {
+    return [p](const FsmCoach& c, const sim::Observation& o) {
+      return !(c.predicates_.*p)(o, c.state_);
+    };
+  };
+  auto swap = [](Role a, Role b, SwapKind k) {
+    return [a, b, k](FsmCoach& c, const sim::Observation&) { swapRoles(c.state_, a, b, k); };
+  };
+  auto toDefense = [](FsmCoach& c, const sim::Observation& o) { toDefenseRoles(c.state_, o); };
+  auto toAttack = [](FsmCoach& c, const sim::Observation&) { toAttackRoles(c.state_); };
+  auto nothing = [](FsmCoach&, const sim::Observation&) {};
+  auto add = [&m](S from, S to, auto guard, auto action, const char* name) {
+    m.transitions.push_back({static_cast<int>(from), static_cast<int>(to), guard, action, name});
+  };
+  const Pred attack = &Predicates::shouldContinueAttacking;
+  const Pred defend = &Predicates::shouldContinueDefending;
+  const Pred sa = &Predicates::shouldSwapStrikerAssistant;
+  const Pred fw = &Predicates::shouldSwapFullbackWingback;
+  const Pred gw = &Predicates::shouldSwapGoalkeeperWingback;
+  const Pred penalty = &Predicates::shouldEndPenaltyMode;
+
+  add(S::TwoStrikersAttack, S::Defense, unless(attack), toDefense, "attack ends");
+  add(
+      S::TwoStrikersAttack, S::Attack, when(&Predicates::shouldLeaveTwoStrikersMode),
+      [](FsmCoach& c, const sim::Observation& o) { leaveTwoStrikers(c.state_, o); },
+      "leave two strikers");
+  add(S::PenaltyAttack, S::Defense, unless(attack), toDefense, "attack ends");
+  add(
+      S::PenaltyAttack, S::Attack, when(penalty),
+      [](FsmCoach& c, const sim::Observation&) { penaltyKickerToStriker(c.state_); },
+      "penalty kicked");
+  add(S::PenaltyDefense, S::Attack, unless(defend), toAttack, "defense ends");
+  add(
+      S::PenaltyDefense, S::Defense, when(penalty),
+      [](FsmCoach& c, const sim::Observation&) { penaltyDefenderToGoalkeeper(c.state_); },
+      "penalty defended");
+  add(S::Attack, S::Defense, unless(attack), toDefense, "attack ends");
+  add(S::Attack, S::SwapStrikerAssistant, when(sa),
+      swap(Role::Striker, Role::Assistant, SwapKind::StrikerAssistant),
+      "swap striker and assistant");
+  add(S::SwapStrikerAssistant, S::Attack, unless(sa), nothing, "swap done");
+  add(S::Defense, S::Attack, unless(defend), toAttack, "defense ends");
+  add(S::Defense, S::SwapFullbackWingback, when(fw),
+      swap(Role::Fullback, Role::Wingback, SwapKind::FullbackWingback),
+      "swap fullback and wingback");
+  add(S::Defense, S::SwapGoalkeeperWingback, when(gw),
+      swap(Role::Goalkeeper, Role::Wingback, SwapKind::GoalkeeperWingback),
+      "swap goalkeeper and wingback");
+  add(S::SwapFullbackWingback, S::Defense, unless(fw), nothing, "swap done");
+  add(S::SwapGoalkeeperWingback, S::Defense, unless(gw), nothing, "swap done");
+  return m;
+}
+
+FsmCoach::FsmCoach(const PredicateParams& p, const FsmOptions& options, Machine machine)
+    : Coach(p), options_(options), machine_(std::move(machine)) {
+  if (options_.transitions_per_tick < 1) {
+    throw std::invalid_argument("FSM transitions per tick must be >= 1");
+  }
+  // The restarts enter the paper's input states by index.
+  for (FsmState s : {FsmState::TwoStrikersAttack, FsmState::Attack, FsmState::Defense,
+                     FsmState::PenaltyAttack, FsmState::PenaltyDefense}) {
+    const auto i = static_cast<std::size_t>(s);
+    if (i >= machine_.states.size() || machine_.states[i].name != toString(s)) {
+      throw std::invalid_argument("an FSM machine needs state " + std::string(toString(s)) +
+                                  " at index " + std::to_string(i));
+    }
+  }
+  const int n = static_cast<int>(machine_.states.size());
+  for (const Transition& t : machine_.transitions) {
+    if (t.from < 0 || t.from >= n || t.to < 0 || t.to >= n || !t.guard || !t.action) {
+      throw std::invalid_argument("FSM transition '" + t.name + "' is incomplete");
+    }
+  }
 }
 
 std::string FsmCoach::teamState() const {
-  switch (fsm_) {
-    case FsmState::TwoStrikersAttack:
-    case FsmState::Attack:
-    case FsmState::PenaltyAttack:
-    case FsmState::SwapStrikerAssistant:
-      return "attacking";
-    default:
-      return "defending";
-  }
+  return machine_.states[current_].attacking ? "attacking" : "defending";
 }
 
-void FsmCoach::enter(FsmState next, std::string_view why) {
+void FsmCoach::enter(int next, std::string_view why) {
   if (keep_notes_) {
-    notes_.push_back("fsm " + std::string(toString(fsm_)) + " -> " + std::string(toString(next)) +
+    notes_.push_back("fsm " + machine_.states[current_].name + " -> " + machine_.states[next].name +
                      " (" + std::string(why) + ")");
   }
-  fsm_ = next;
+  current_ = next;
 }
 
 void FsmCoach::handleCommand(const sim::RefereeView& command, const sim::Observation& obs) {
@@ -79,20 +153,25 @@ void FsmCoach::handleCommand(const sim::RefereeView& command, const sim::Observa
                              ? (f.attacking ? FsmState::PenaltyAttack : FsmState::PenaltyDefense)
                          : f.attacking ? FsmState::Attack
                                        : FsmState::Defense;
-  enter(start, sim::toString(command.foul));
+  enter(static_cast<int>(start), sim::toString(command.foul));
 }
 
 void FsmCoach::decide(const sim::Observation& obs) {
-  for (const Transition& t : transitions()) {
-    if (t.from != fsm_ || !(this->*t.guard)(obs)) continue;
-    (this->*t.action)(obs);
-    enter(t.to, t.name);
-    return;  // one transition per tick
+  for (int taken = 0; taken < options_.transitions_per_tick; ++taken) {
+    bool fired = false;
+    for (const Transition& t : machine_.transitions) {
+      if (t.from != current_ || !t.guard(*this, obs)) continue;
+      t.action(*this, obs);
+      enter(t.to, t.name);
+      fired = true;
+      break;
+    }
+    if (!fired) return;
   }
 }
 
 void FsmCoach::forceTeamState(bool attacking) {
-  enter(attacking ? FsmState::Attack : FsmState::Defense, "roles set");
+  enter(static_cast<int>(attacking ? FsmState::Attack : FsmState::Defense), "roles set");
 }
 
 void FsmCoach::takeNotes(std::vector<std::string>& out) {

@@ -42,6 +42,18 @@ TTest oneSampleTTest(const std::vector<double>& x, double mu0 = 0.0, double conf
 // Two-sided p-value of a t statistic with `df` degrees of freedom (> 0).
 double studentTwoSidedP(double t, double df);
 
+// Power of the one-sample two-sided t-test at level `alpha` with n values (>= 2) from a
+// population whose mean is `effect` away from mu0 and whose sd is `sd` (> 0): the probability
+// that it rejects H0, from the noncentral t distribution (Boost.Math).
+double tTestPower(double effect, double sd, long n, double alpha = 0.05);
+// The fewest values (>= 2) for which tTestPower reaches `power`; nullopt when the effect is 0
+// or more than `cap` values would be needed. sd == 0 needs 2. Throws std::invalid_argument for
+// sd < 0 or alpha/power outside (0, 1).
+std::optional<long> valuesNeeded(double effect, double sd, double alpha = 0.05, double power = 0.8,
+                                 long cap = 100000000);
+// The smallest |effect| the test detects with `power` from n values of sd `sd`.
+double detectableEffect(double sd, long n, double alpha = 0.05, double power = 0.8);
+
 // Wilson score interval for `successes` out of `n` trials at `confidence`. Throws
 // std::invalid_argument when n == 0, successes > n or confidence is outside (0, 1).
 Interval wilsonInterval(std::size_t successes, std::size_t n, double confidence = 0.95);

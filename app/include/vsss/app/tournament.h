@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "vsss/app/policies.h"
 #include "vsss/app/stats.h"
 #include "vsss/sim/match.h"
 
@@ -26,11 +27,15 @@ struct TournamentSettings {
   double duration = 600.0;      // s of play per game (two halves), > 0
   double vision_noise = 0.002;  // m, Gaussian on positions, >= 0
   double heading_noise = 0.01;  // rad, Gaussian on headings, >= 0
+  // What the two specs stood for (tree files and their hashes); filled by validate().
+  PolicyInfo first_info;
+  PolicyInfo second_info;
   bool operator==(const TournamentSettings&) const = default;
 };
 
-// Throws UsageError naming the first bad value (unknown policy, games < 1, ...).
-void validate(const TournamentSettings& s);
+// Throws UsageError naming the first bad value (unknown policy, games < 1, ...); fills
+// first_info and second_info.
+void validate(TournamentSettings& s);
 
 // A share of a tournament: the games i with i % count == index.
 struct Shard {
@@ -72,16 +77,19 @@ struct FoulCounts {
 
 struct GameRecord {
   GamePlan plan;
-  std::string blue;  // policy names by colour
+  std::string blue;  // policy specs by colour
   std::string yellow;
-  sim::Score score;                    // by colour; annulled goals do not count
-  std::vector<sim::GoalRecord> goals;  // including annulled ones, in order
+  std::array<std::string, sim::kTeams> tree{};       // by colour: the BT coach's tree file
+  std::array<std::string, sim::kTeams> tree_hash{};  // by colour: its FNV-1a hash ("" if none)
+  sim::Score score;                                  // by colour; annulled goals do not count
+  std::vector<sim::GoalRecord> goals;                // including annulled ones, in order
   FoulCounts fouls;
   std::array<sim::PolicyCounters, sim::kTeams> counters{};
   std::int64_t ticks = 0;
   double time = 0.0;  // s simulated (play plus stoppages)
   bool finished = false;
   std::uint64_t final_hash = 0;
+  sim::MatchStatistics stats;  // by colour
 
   int firstGoals() const { return score.of(plan.first_colour); }
   int secondGoals() const { return score.of(sim::other(plan.first_colour)); }
@@ -115,6 +123,37 @@ struct TeamGoals {
   double sd_pop = 0.0;  // population (n), as the paper's figure uses
 };
 
+// A per-game quantity over the games: mean and sample sd (n - 1).
+struct Moments {
+  double mean = 0.0;
+  double sd = 0.0;
+};
+
+// Game statistics per game (docs/TOURNAMENT.md#game-statistics); by_team [0] is the first
+// policy, [1] the second; thirds are the first policy's defensive, middle and attacking thirds.
+struct GameStatistics {
+  Moments goals;  // both teams
+  std::array<Moments, 2> team_goals, shots_on_target, saves, possession, robot_speed;
+  Moments free_balls, penalty_kicks, goal_kicks;  // both teams
+  Moments ball_in_play;                           // fraction of the game's ticks
+  Moments play_time;                              // s of GAME_ON
+  Moments ball_speed;                             // m/s, mean over play
+  std::array<Moments, 3> ball_in_third;           // s of play per game
+};
+
+// Games needed to detect a mean goal difference of `effect` (two-sided, 5 %, 80 % power) with
+// the observed sd, next to the games this tournament has. Empty without two games.
+struct PowerRow {
+  double effect = 0.0;        // goals per game
+  bool observed = false;      // the row of the observed mean difference
+  std::optional<long> games;  // nullopt: not detectable (zero effect) or beyond 10^8
+};
+struct PowerAnalysis {
+  double sd = 0.0;             // of the goal difference, sample
+  double detectable = 0.0;     // goals: the effect these games detect with 80 % power
+  std::vector<PowerRow> rows;  // the observed difference, then 0.1, 0.2, 0.5
+};
+
 struct TournamentSummary {
   int games = 0;
   int wins = 0;  // the first policy won
@@ -139,6 +178,8 @@ struct TournamentSummary {
   int annulled_goals = 0;
   int unfinished = 0;
   FoulCounts fouls;  // summed, with [0] the restarts the first policy took and [1] the second's
+  GameStatistics stats;
+  PowerAnalysis power;
 };
 
 TournamentSummary summarize(const std::vector<GameRecord>& games);
@@ -164,6 +205,21 @@ void writeTournament(const std::string& dir, const TournamentSettings& s, const 
 // PNG.
 void writeTournamentReport(const std::string& dir, const TournamentSettings& s, const Shard& shard,
                            const std::vector<GameRecord>& games, const std::optional<RunInfo>& run);
+
+// Several pairings in one command (`--blue bt,bt:a.xml --yellow fsm`): each pairing is a
+// complete tournament directory under the output directory; this writes the one table beside
+// them: pairings.json, report.md and report.html.
+struct PairingResult {
+  std::string dir;  // the pairing's directory, relative to the output directory
+  TournamentSettings settings;
+  TournamentSummary summary;
+};
+void writePairingsReport(const std::string& dir, const std::vector<PairingResult>& pairings,
+                         const std::string& command);
+// The table's sentence on one pairing: what its numbers show.
+std::string pairingVerdict(const TournamentSettings& s, const TournamentSummary& r);
+// A directory name for a pairing: "03-bt-no_reactive-vs-fsm".
+std::string pairingDirName(int index, const std::string& first, const std::string& second);
 
 // Reads a directory written by writeTournament. Throws std::invalid_argument naming the file
 // (and line) on a missing or malformed file, or games that do not match the manifest's shard.

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "vsss/sim/match_statistics.h"
 #include "vsss/sim/random.h"
 #include "vsss/sim/recording.h"
 #include "vsss/sim/referee.h"
@@ -62,6 +63,7 @@ struct MatchResult {
   double time = 0.0;  // s simulated (play plus stoppages)
   bool finished = false;
   std::uint64_t final_hash = 0;
+  MatchStatistics statistics;
 };
 
 class Match {
@@ -110,6 +112,7 @@ class Match {
   Recording recording_;
   std::array<TeamLabels, kTeams> last_labels_;
   std::vector<std::string> notes_;  // scratch for takeNotes
+  MatchStatisticsRecorder statistics_;
 };
 
 // The team that kicks off first, drawn from the match seed.

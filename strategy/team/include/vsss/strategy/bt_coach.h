@@ -3,6 +3,7 @@
 // engine. The tree's leaves are the shared predicates and transition functions (coach_state.h,
 // predicates.h), registered as nodes; the tree keeps team_state, use_two_strikers_mode and
 // use_penalty_mode on its blackboard exactly as the figures do.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,14 @@ enum class TeamState { attacking = 0, defending = 1 };
 
 class BtCoach : public Coach {
  public:
+  // Leaves added beside the coach's own (a new swap written outside strategy/, see
+  // docs/EXTENDING.md): called with the factory and the coach before the tree loads.
+  using ExtraNodes = std::function<void(bt::Factory&, BtCoach&)>;
+
   // `tree_file`: a BehaviorTree.CPP v4 XML file to use instead of the built-in coach tree.
   // Throws bt::TreeError (file, line, node) when it does not load.
-  explicit BtCoach(const PredicateParams& p = {}, const std::string& tree_file = "");
+  explicit BtCoach(const PredicateParams& p = {}, const std::string& tree_file = "",
+                   const ExtraNodes& extra = {});
   BtCoach(const BtCoach&) = delete;  // the registered nodes point at this coach
   BtCoach& operator=(const BtCoach&) = delete;
   std::string name() const override { return "bt"; }
@@ -25,6 +31,10 @@ class BtCoach : public Coach {
   std::string activePath() const override { return tree_.activePath(); }
 
   const bt::Tree& tree() const { return tree_; }
+  // For leaves registered from outside: the observation of the tick in progress (throws
+  // std::logic_error outside a tick) and the state they change with coach_state.h's functions.
+  const sim::Observation& observation() const;
+  CoachState& mutableState() { return state_; }
   void keepNotes(bool on) override { keep_notes_ = on; }
   void takeNotes(std::vector<std::string>& out) override;
 

@@ -1,0 +1,136 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Ablation of the paper's coach (strategy/trees/coach.xml): reactivity. The two ReactiveSequences of the
+     Roles Swapper are plain Sequences.
+     docs/TOURNAMENT.md#ablations says what it tests; everything else is the paper's tree. -->
+<root BTCPP_format="4" main_tree_to_execute="Coach">
+
+  <BehaviorTree ID="Coach">
+    <Sequence name="Coach">
+      <SubTree ID="RolesSwapperInitializer" _autoremap="true"/>
+      <SubTree ID="RolesSwapper" _autoremap="true"/>
+    </Sequence>
+  </BehaviorTree>
+
+  <!-- Handles the referee's commands: each restart sets the starting roles and the blackboard.
+       Between commands it just succeeds. -->
+  <BehaviorTree ID="RolesSwapperInitializer">
+    <Fallback name="Initializer">
+      <ScriptCondition name="NoNewCommand" code="!referee_pending"/>
+      <Sequence name="HandleCommand">
+        <Fallback name="ChooseStart">
+          <Sequence name="OurKickoff">
+            <RefereeCommandIs foul="KICKOFF" team="us"/>
+            <SetStartingRoles/>
+            <Script code="team_state := attacking; use_two_strikers_mode := true; use_penalty_mode := false"/>
+          </Sequence>
+          <Sequence name="TheirKickoff">
+            <RefereeCommandIs foul="KICKOFF" team="them"/>
+            <SetStartingRoles/>
+            <Script code="team_state := defending; use_two_strikers_mode := false; use_penalty_mode := false"/>
+          </Sequence>
+          <Sequence name="OurPenalty">
+            <RefereeCommandIs foul="PENALTY_KICK" team="us"/>
+            <SetStartingRoles/>
+            <Script code="team_state := attacking; use_two_strikers_mode := false; use_penalty_mode := true"/>
+          </Sequence>
+          <Sequence name="TheirPenalty">
+            <RefereeCommandIs foul="PENALTY_KICK" team="them"/>
+            <SetStartingRoles/>
+            <Script code="team_state := defending; use_two_strikers_mode := false; use_penalty_mode := true"/>
+          </Sequence>
+          <Sequence name="OurGoalKick">
+            <RefereeCommandIs foul="GOAL_KICK" team="us"/>
+            <SetStartingRoles/>
+            <Script code="team_state := defending; use_two_strikers_mode := false; use_penalty_mode := false"/>
+          </Sequence>
+          <Sequence name="TheirGoalKick">
+            <RefereeCommandIs foul="GOAL_KICK" team="them"/>
+            <SetStartingRoles/>
+            <Script code="team_state := attacking; use_two_strikers_mode := false; use_penalty_mode := false"/>
+          </Sequence>
+          <Sequence name="FreeBallInTheirHalf">
+            <RefereeCommandIs foul="FREE_BALL" half="theirs"/>
+            <SetStartingRoles/>
+            <Script code="team_state := attacking; use_two_strikers_mode := false; use_penalty_mode := false"/>
+          </Sequence>
+          <Sequence name="FreeBallInOurHalf">
+            <RefereeCommandIs foul="FREE_BALL" half="ours"/>
+            <SetStartingRoles/>
+            <Script code="team_state := defending; use_two_strikers_mode := false; use_penalty_mode := false"/>
+          </Sequence>
+          <!-- STOP, GAME_ON and HALT keep the roles as they are. -->
+          <RefereeCommandIs name="StopGameOnOrHalt" foul="STOP,GAME_ON,HALT"/>
+        </Fallback>
+        <Script name="CommandHandled" code="referee_pending := false"/>
+      </Sequence>
+    </Fallback>
+  </BehaviorTree>
+
+  <!-- Figure: Roles Swapper Subtree. -->
+  <BehaviorTree ID="RolesSwapper">
+    <Fallback name="RolesSwapper">
+      <Sequence name="Attacking">
+        <ScriptCondition name="IsAttacking" code="team_state == attacking"/>
+        <Fallback>
+          <Sequence>
+            <ShouldContinueAttacking/>
+            <SubTree ID="AttackSwapper" _autoremap="true"/>
+          </Sequence>
+          <Sequence name="ToDefense">
+            <SwapToDefenseRoles/>
+            <SetBlackboard output_key="team_state" value="defending"/>
+          </Sequence>
+        </Fallback>
+      </Sequence>
+      <Fallback name="Defending">
+        <Sequence>
+          <ShouldContinueDefending/>
+          <SubTree ID="DefenseSwapper" _autoremap="true"/>
+        </Sequence>
+        <Sequence name="ToAttack">
+          <SwapToAttackRoles/>
+          <SetBlackboard output_key="team_state" value="attacking"/>
+        </Sequence>
+      </Fallback>
+    </Fallback>
+  </BehaviorTree>
+
+  <!-- Figure: Attack state internal swap subtree. -->
+  <BehaviorTree ID="AttackSwapper">
+    <Fallback name="AttackSwapper">
+      <Sequence name="TwoStrikersMode">
+        <ScriptCondition code="use_two_strikers_mode == true"/>
+        <Sequence>
+          <ChangeFromTwoStrikersToOneStriker/>
+          <SetBlackboard output_key="use_two_strikers_mode" value="false"/>
+        </Sequence>
+      </Sequence>
+      <Sequence name="PenaltyMode">
+        <ScriptCondition code="use_penalty_mode == true"/>
+        <Sequence>
+          <ChangePenaltyKickerToStriker/>
+          <SetBlackboard output_key="use_penalty_mode" value="false"/>
+        </Sequence>
+      </Sequence>
+      <SwapStrikerAndAssistant/>
+      <AlwaysSuccess/>
+    </Fallback>
+  </BehaviorTree>
+
+  <!-- Figure: Defense state internal swap subtree. -->
+  <BehaviorTree ID="DefenseSwapper">
+    <Fallback name="DefenseSwapper">
+      <Sequence name="PenaltyMode">
+        <ScriptCondition code="use_penalty_mode == true"/>
+        <Sequence>
+          <ChangePenaltyDefenderToGoalkeeper/>
+          <SetBlackboard output_key="use_penalty_mode" value="false"/>
+        </Sequence>
+      </Sequence>
+      <SwapFullbackAndWingback/>
+      <SwapGoalkeeperAndWingback/>
+      <AlwaysSuccess/>
+    </Fallback>
+  </BehaviorTree>
+
+</root>
