@@ -323,7 +323,9 @@ int runTournament(int argc, char** argv) {
                   p.wall, jobs, p.wall > 0 ? 60.0 * p.games.size() / p.wall : 0.0,
                   p.wall > 0 ? simulated / p.wall : 0.0,
                   (std::filesystem::path(dir) / "report.md").string().c_str());
-      results.push_back({dirs[k], p.settings, summary});
+      std::vector<std::uint64_t> hashes;
+      for (const auto& g : p.games) hashes.push_back(g.final_hash);
+      results.push_back({dirs[k], p.settings, summary, hashes});
     }
     if (several) {
       writePairingsReport(out, results, commandText(argc, argv));

@@ -637,12 +637,26 @@ void writePairingsReport(const std::string& dir, const std::vector<PairingResult
            "Games for 80 % power", "What it shows"},
           {}};
   Json rows = Json::array();
-  for (const auto& p : pairings) {
+  for (std::size_t k = 0; k < pairings.size(); ++k) {
+    const PairingResult& p = pairings[k];
     const TournamentSummary& r = p.summary;
+    // A variant whose every game ends in the same state as an earlier pairing's against the
+    // same opponent made no decision differently there.
+    std::string same;
+    for (std::size_t e = 0; e < k && same.empty(); ++e) {
+      if (pairings[e].settings.second == p.settings.second &&
+          pairings[e].final_hashes == p.final_hashes && !p.final_hashes.empty()) {
+        same = pairings[e].settings.first;
+      }
+    }
     const std::string ci = r.ttest ? interval(r.ttest->ci, false) : "-";
     const std::string pv = r.ttest ? pValue(r.ttest->p_two_sided) : "-";
     const long needed = neededForObserved(r);
-    const std::string verdict = pairingVerdict(p.settings, r);
+    std::string verdict = pairingVerdict(p.settings, r);
+    if (!same.empty()) {
+      verdict = "The same games as `" + same + "` against `" + p.settings.second + "` (every " +
+                "final state hash equal): the change never altered a decision. " + verdict;
+    }
     t.rows.push_back({"`" + p.settings.first + "`", "`" + p.settings.second + "`",
                       std::to_string(r.games), fmt("%+.3f", r.difference_mean), ci, pv,
                       needed > 0 ? std::to_string(needed) : "-", verdict});
@@ -656,6 +670,7 @@ void writePairingsReport(const std::string& dir, const std::vector<PairingResult
                     {"p_two_sided", r.ttest ? Json(r.ttest->p_two_sided) : Json(nullptr)},
                     {"games_for_80_percent_power", needed > 0 ? Json(needed) : Json(nullptr)},
                     {"goals_per_game", r.stats.goals.mean},
+                    {"same_games_as", same.empty() ? Json(nullptr) : Json(same)},
                     {"verdict", verdict}});
   }
   results.blocks.push_back(std::move(t));

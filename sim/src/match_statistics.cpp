@@ -72,7 +72,8 @@ void MatchStatisticsRecorder::add(const WorldState& s, bool playing) {
     stats_.middle_third += dt;
   }
 
-  if (const auto t = toucher(s)) {
+  const std::optional<Team> touching = toucher(s);
+  if (const auto t = touching) {
     // A defender's touch ends a shot under way as a save.
     if (shot_ && *t != *shot_) {
       ++stats_.team[index(*t)].saves;
@@ -86,7 +87,8 @@ void MatchStatisticsRecorder::add(const WorldState& s, bool playing) {
   const bool on_target = shot && last_touch_ == shot;
   if (!on_target) {
     shot_.reset();
-  } else if (!shot_) {
+  } else if (!shot_ && !touching) {
+    // A shot starts once the ball has left the robot: a ball being pushed is not yet a shot.
     shot_ = shot;
     ++stats_.team[index(*shot)].shots_on_target;
   }

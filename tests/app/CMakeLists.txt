@@ -8,6 +8,7 @@ vsss_test(test_app LABEL app
     test_tournament_files.cpp
     test_cmd_tournament.cpp
     test_extending.cpp
+    test_cmd_pairings.cpp
     test_policies.cpp
     test_match_statistics.cpp
     ${PROJECT_SOURCE_DIR}/app/src/cmd_tournament.cpp

@@ -206,7 +206,7 @@ TEST_CASE("the FSM variant takes the new role change from one state and three tr
 
 TEST_CASE("the new role change goes back when the ball leaves their third, in both coaches") {
   const Registered registered;
-  for (const std::string spec :
+  for (const std::string& spec :
        {"bt:" + source("tests/app/extending/press_coach.xml"), std::string("fsm_press")}) {
     INFO(spec);
     auto policy = app::makePolicy(spec);

@@ -213,6 +213,7 @@ struct PairingResult {
   std::string dir;  // the pairing's directory, relative to the output directory
   TournamentSettings settings;
   TournamentSummary summary;
+  std::vector<std::uint64_t> final_hashes;  // by game: the table notes pairings that played alike
 };
 void writePairingsReport(const std::string& dir, const std::vector<PairingResult>& pairings,
                          const std::string& command);

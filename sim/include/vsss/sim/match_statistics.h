@@ -45,6 +45,7 @@ struct MatchStatistics {
 class MatchStatisticsRecorder {
  public:
   // A shot is on target when the ball moves at least this fast (m/s) ...
+  // A shot starts on a tick no robot touches the ball, the last touch being the attacking team's.
   static constexpr double kShotSpeed = 0.25;
   // ... and its straight path crosses the goal line between the posts within this time (s).
   static constexpr double kShotHorizon = 1.0;
