@@ -16,11 +16,15 @@ MatchStatisticsRecorder::MatchStatisticsRecorder(const FieldModel& field, const 
 }
 
 std::optional<Team> MatchStatisticsRecorder::toucher(const WorldState& s) const {
-  // The nearest robot whose square is within kTouchGap of the ball's surface.
+  // The robot whose square is nearest the ball's surface, within kTouchGap of it.
   std::optional<Team> who;
   double best = ball_radius_ + kTouchGap;
   for (Team t : {Team::Blue, Team::Yellow}) {
     for (const RobotState& r : s.robots[index(t)]) {
+      // Most robots are far from the ball: skip the rotation for them.
+      const Vec2 d = s.ball.position - r.pose.position;
+      const double reach = robot_half_ * std::sqrt(2.0) + best;
+      if (d.x * d.x + d.y * d.y > reach * reach) continue;
       const Vec2 local = rotate(s.ball.position - r.pose.position, -r.pose.heading);
       const double dx = std::max(std::fabs(local.x) - robot_half_, 0.0);
       const double dy = std::max(std::fabs(local.y) - robot_half_, 0.0);
