@@ -41,8 +41,8 @@ std::vector<Json> lines(const fs::path& file) {
 TEST_CASE("several --blue specs against one opponent: one directory each and one table") {
   const std::string out = outDir("pairings");
   REQUIRE(tournament({"--blue", "bt,bt:" + tree("no_reactive") + ",fsm:transitions=3", "--yellow",
-                      "fsm", "--games", "2", "--duration", "20", "--jobs", "2", "--out",
-                      out}) == kExitOk);
+                      "fsm", "--games", "2", "--duration", "20", "--jobs", "2", "--out", out}) ==
+          kExitOk);
   const Json table = Json::parse(slurp(fs::path(out) / "pairings.json"));
   REQUIRE(table.at("pairings").size() == 3);
   std::vector<std::vector<Json>> games;
@@ -100,7 +100,8 @@ TEST_CASE("the summary has the power analysis and the game statistics") {
   CHECK(g["possession"]["first"]["mean"].get<double>() +
             g["possession"]["second"]["mean"].get<double>() ==
         Approx(1.0));
-  const double goals = s["goals"]["first"]["mean"].get<double>() + s["goals"]["second"]["mean"].get<double>();
+  const double goals =
+      s["goals"]["first"]["mean"].get<double>() + s["goals"]["second"]["mean"].get<double>();
   CHECK(g["goals"]["mean"].get<double>() == Approx(goals));
   CHECK(g["ball_in_play"]["mean"].get<double>() > 0.0);
   CHECK(g["ball_in_play"]["mean"].get<double>() < 1.0);
@@ -110,8 +111,8 @@ TEST_CASE("the summary has the power analysis and the game statistics") {
 TEST_CASE("--games auto plays the games the effect needs") {
   // With --sd: planned up front, 10 games for 1 goal at sd 1.
   const std::string planned = outDir("auto-sd");
-  REQUIRE(tournament({"--blue", "bt", "--yellow", "fsm", "--games", "auto", "--effect", "1",
-                      "--sd", "1", "--duration", "5", "--out", planned}) == kExitOk);
+  REQUIRE(tournament({"--blue", "bt", "--yellow", "fsm", "--games", "auto", "--effect", "1", "--sd",
+                      "1", "--duration", "5", "--out", planned}) == kExitOk);
   CHECK(lines(fs::path(planned) / "games.jsonl").size() == 10);
   CHECK(Json::parse(slurp(fs::path(planned) / "tournament.json"))["settings"]["games"] == 10);
   // From a pilot: at least the pilot's games, as many as its sd asks for.
@@ -139,7 +140,7 @@ TEST_CASE("bad pairings and game counts are refused with exit code 2") {
         kExitBadInput);
   CHECK(bad({"--blue", "bt", "--yellow", "fsm", "--games", "auto", "--effect", "0.2", "--shard",
              "0/2"}) == kExitBadInput);
-  CHECK(bad({"--blue", "bt", "--yellow", "fsm", "--games", "auto", "--effect", "0.01", "--sd",
-             "3", "--max-games", "100"}) == kExitBadInput);
+  CHECK(bad({"--blue", "bt", "--yellow", "fsm", "--games", "auto", "--effect", "0.01", "--sd", "3",
+             "--max-games", "100"}) == kExitBadInput);
   CHECK(bad({"--blue", "bt", "--yellow", "bt,bt"}) == kExitBadInput);  // only bt vs bt: none
 }
