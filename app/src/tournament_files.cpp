@@ -21,6 +21,29 @@ namespace {
 using Json = nlohmann::ordered_json;
 constexpr const char* kManifestFormat = "vsss-tournament/1";
 
+// What a spec stood for; only the BT coaches have a tree.
+Json infoJson(const PolicyInfo& p) {
+  Json j = {{"spec", p.spec}, {"name", p.name}, {"variant", p.variant}, {"coached", p.coached}};
+  if (!p.tree.empty()) {
+    j["tree"] = p.tree;
+    j["tree_hash"] = p.tree_hash;
+  }
+  return j;
+}
+
+PolicyInfo infoFrom(const Json& j) {
+  PolicyInfo p;
+  p.spec = j.at("spec").get<std::string>();
+  p.name = j.at("name").get<std::string>();
+  p.variant = j.at("variant").get<std::string>();
+  p.coached = j.at("coached").get<bool>();
+  if (j.contains("tree")) {
+    p.tree = j.at("tree").get<std::string>();
+    p.tree_hash = j.at("tree_hash").get<std::string>();
+  }
+  return p;
+}
+
 Json settingsJson(const TournamentSettings& s) {
   return {{"first", s.first},
           {"second", s.second},
@@ -28,7 +51,9 @@ Json settingsJson(const TournamentSettings& s) {
           {"seed", s.seed},
           {"duration", s.duration},
           {"vision_noise", s.vision_noise},
-          {"heading_noise", s.heading_noise}};
+          {"heading_noise", s.heading_noise},
+          {"first_policy", infoJson(s.first_info)},
+          {"second_policy", infoJson(s.second_info)}};
 }
 
 // Strict fields: nlohmann's get<int>() narrows 4294967300 to 4 and 4.7 to 4; these do not.
@@ -57,13 +82,14 @@ double numberAt(const Json& j, const char* key, const NumberRange& range) {
 }
 
 std::string policyAt(const Json& j, const char* key) {
-  const std::string name = j.at(key).get<std::string>();
+  const std::string spec = j.at(key).get<std::string>();
+  const std::string name = spec.substr(0, spec.find(':'));  // a variant follows a colon
   const auto names = policyNames();
   if (std::find(names.begin(), names.end(), name) == names.end()) {
-    throw std::invalid_argument("'" + std::string(key) + "' names an unknown policy '" + name +
+    throw std::invalid_argument("'" + std::string(key) + "' names an unknown policy '" + spec +
                                 "'");
   }
-  return name;
+  return spec;
 }
 
 TournamentSettings settingsFrom(const Json& j) {
@@ -79,6 +105,8 @@ TournamentSettings settingsFrom(const Json& j) {
   s.duration = numberAt(j, "duration", limits::kGameSeconds);
   s.vision_noise = numberAt(j, "vision_noise", limits::kVisionNoise);
   s.heading_noise = numberAt(j, "heading_noise", limits::kHeadingNoise);
+  if (j.contains("first_policy")) s.first_info = infoFrom(j.at("first_policy"));
+  if (j.contains("second_policy")) s.second_info = infoFrom(j.at("second_policy"));
   return s;
 }
 
@@ -179,6 +207,16 @@ TournamentDir readTournament(const std::string& dir, bool allow_partial) {
       throw std::invalid_argument(where + ": game " + std::to_string(g.plan.index) +
                                   " was not planned from this manifest's settings");
     }
+    const bool first_blue = g.plan.first_colour == sim::Team::Blue;
+    for (int c = 0; c < sim::kTeams; ++c) {
+      const PolicyInfo& info =
+          (c == 0) == first_blue ? t.settings.first_info : t.settings.second_info;
+      if (g.tree_hash[c] != info.tree_hash) {
+        throw std::invalid_argument(where + ": game " + std::to_string(g.plan.index) +
+                                    " was played with another tree than the manifest's (" +
+                                    info.tree + ", hash " + info.tree_hash + ")");
+      }
+    }
     t.games.push_back(std::move(g));
   }
   if (t.games.size() != games_here) {
@@ -200,8 +238,11 @@ TournamentDir mergeShards(const std::vector<TournamentDir>& shards) {
   std::set<int> seen;
   for (const auto& s : shards) {
     if (!(s.settings == head.settings)) {
+      const bool trees = s.settings.first_info.tree_hash != head.settings.first_info.tree_hash ||
+                         s.settings.second_info.tree_hash != head.settings.second_info.tree_hash;
       throw std::invalid_argument(s.path + " is from another tournament than " + head.path +
-                                  " (different policies, seed or settings)");
+                                  (trees ? " (a tree file changed: its hash differs)"
+                                         : " (different policies, seed or settings)"));
     }
     if (s.shard.count != head.shard.count) {
       throw std::invalid_argument(s.path + " is shard " + shardText(s.shard) + " but " + head.path +
