@@ -1,10 +1,13 @@
 # vsss_app: the wiring layer (policy registry, scenario runner, tournament); vsss: the CLI.
 vsss_library(vsss_app
   SOURCES
+    src/calibration.cpp
+    src/calibration_fit.cpp
     src/cli.cpp
     src/frames.cpp
     src/html.cpp
     src/match_report.cpp
+    src/physics_file.cpp
     src/policies.cpp
     src/scenario_model.cpp
     src/scenario_parse.cpp
@@ -17,11 +20,12 @@ vsss_library(vsss_app
     src/tournament_report.cpp
     src/tournament_summary.cpp
   PUBLIC_LIBS vsss_sim vsss_strategy vsss_render cxxopts::cxxopts
-  PRIVATE_LIBS yaml-cpp Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE_LIBS yaml-cpp Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(vsss
   src/main.cpp
   src/cmd_bt.cpp
+  src/cmd_calibrate.cpp
   src/cmd_match.cpp
   src/cmd_merge.cpp
   src/cmd_render.cpp

@@ -6,6 +6,7 @@ vsss_library(vsss_sim
     src/field.cpp
     src/match.cpp
     src/overlap.cpp
+    src/physics_profiles.cpp
     src/placement_rules.cpp
     src/recording.cpp
     src/referee.cpp

@@ -12,5 +12,6 @@ int runReplay(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runTournament(int argc, char** argv);
 int runMerge(int argc, char** argv);
+int runCalibrate(int argc, char** argv);
 
 }  // namespace vsss::app

@@ -24,6 +24,8 @@ constexpr Subcommand kSubcommands[] = {
     {"replay", "rerun a scenario and render the frames of a time window", vsss::app::runReplay},
     {"render", "draw frames of a recording as PNG files and a contact sheet", vsss::app::runRender},
     {"bt", "validate and run behavior trees (BehaviorTree.CPP v4 XML)", vsss::app::runBt},
+    {"calibrate", "replay FIRASim traces in our world; compare figures, fit the physics",
+     vsss::app::runCalibrate},
 };
 
 void printUsage(std::ostream& out) {

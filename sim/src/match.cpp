@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "vsss/sim/physics_profiles.h"
 #include "vsss/sim/team_frame.h"
 
 namespace vsss::sim {
@@ -50,7 +51,7 @@ Match::Match(const MatchConfig& config, std::unique_ptr<TeamPolicy> blue,
   world_.place(config.start ? *config.start : kickoffLineup(config.field, config.first_left));
   for (auto& p : policies_) p->keepNotes(record_);
   recording_.info = {config.seed, config.sim.dt, policies_[0]->name(), policies_[1]->name(),
-                     config.description};
+                     config.description, describePhysics(config.sim)};
   seen_.push_back(world_.state());
   apply(referee_.start(world_.state(), config.begin_with_kickoff));
   recordTick();

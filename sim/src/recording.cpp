@@ -192,6 +192,7 @@ void Recording::save(const std::string& path) const {
   w.str(info.blue_policy);
   w.str(info.yellow_policy);
   w.str(info.description);
+  w.str(info.physics);
 
   w.u64(snapshots.size());
   for (const Snapshot& s : snapshots) {
@@ -243,6 +244,7 @@ Recording Recording::load(const std::string& path) {
   rec.info.blue_policy = r.str();
   rec.info.yellow_policy = r.str();
   rec.info.description = r.str();
+  rec.info.physics = r.str();
 
   rec.snapshots.resize(r.count("snapshots"));
   for (Snapshot& s : rec.snapshots) {

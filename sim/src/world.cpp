@@ -2,8 +2,10 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "drive_model.h"
@@ -32,24 +34,62 @@ Material materialOf(b2Fixture* f) {
   return static_cast<Material>(f->GetUserData().pointer);
 }
 
-// Sets each contact's restitution from the pair of materials (Box2D would mix max(a, b)).
-class RestitutionTable : public b2ContactListener {
+// Sets each contact's restitution and friction from the pair of materials (Box2D would mix
+// max(a, b) and sqrt(a b)), and notes each ball-wall impact for the ball's spin model.
+class ContactTable : public b2ContactListener {
  public:
-  explicit RestitutionTable(const Restitution& r) : r_(r) {}
+  // A ball-wall contact about to be solved: the wall's normal into the field and the ball's
+  // velocity before the solver, both in metres.
+  struct WallHit {
+    Vec2 normal;
+    Vec2 velocity;
+  };
+
+  explicit ContactTable(const SimConfig& c) : c_(c) {}
   void BeginContact(b2Contact* contact) override {
     const Material a = materialOf(contact->GetFixtureA());
     const Material b = materialOf(contact->GetFixtureB());
-    contact->SetRestitution(static_cast<float>(pairValue(a, b)));
+    contact->SetRestitution(static_cast<float>(restitution(a, b)));
+    contact->SetFriction(static_cast<float>(friction(a, b)));
+  }
+  void PreSolve(b2Contact* contact, const b2Manifold*) override {
+    const Material a = materialOf(contact->GetFixtureA());
+    const Material b = materialOf(contact->GetFixtureB());
+    const bool ball_wall = (a == Material::Ball && b == Material::Wall) ||
+                           (a == Material::Wall && b == Material::Ball);
+    if (!ball_wall || contact->GetManifold()->pointCount == 0) return;
+    b2WorldManifold wm;
+    contact->GetWorldManifold(&wm);
+    // Box2D's normal points from fixture A to fixture B.
+    const Vec2 n = Vec2{wm.normal.x, wm.normal.y} * (a == Material::Wall ? 1.0 : -1.0);
+    b2Body* ball =
+        (a == Material::Ball ? contact->GetFixtureA() : contact->GetFixtureB())->GetBody();
+    const b2Vec2 v = ball->GetLinearVelocity();
+    const Vec2 velocity{v.x / kUnitsPerMetre, v.y / kUnitsPerMetre};
+    if (dot(velocity, n) >= 0.0) return;  // resting or leaving: no impact
+    for (const WallHit& h : hits) {
+      if (dot(h.normal, n) > 0.999) return;  // this wall is already noted in this step
+    }
+    hits.push_back({n, velocity});
   }
 
+  std::vector<WallHit> hits;  // of the current physics step
+
  private:
-  double pairValue(Material a, Material b) const {
+  double restitution(Material a, Material b) const {
     const bool ball = a == Material::Ball || b == Material::Ball;
     const bool wall = a == Material::Wall || b == Material::Wall;
-    if (ball) return wall ? r_.ball_wall : r_.ball_robot;
-    return wall ? r_.robot_wall : r_.robot_robot;
+    if (ball) return wall ? c_.restitution.ball_wall : c_.restitution.ball_robot;
+    return wall ? c_.restitution.robot_wall : c_.restitution.robot_robot;
   }
-  Restitution r_;
+  double friction(Material a, Material b) const {
+    const bool ball = a == Material::Ball || b == Material::Ball;
+    const bool wall = a == Material::Wall || b == Material::Wall;
+    // The ball's wall friction acts on its spin, which Box2D does not know: World applies it.
+    if (ball) return wall ? 0.0 : c_.friction.ball_robot;
+    return wall ? c_.friction.robot_wall : c_.friction.robot_robot;
+  }
+  const SimConfig& c_;
 };
 
 }  // namespace
@@ -57,16 +97,26 @@ class RestitutionTable : public b2ContactListener {
 struct World::Impl {
   SimConfig config;
   FieldModel field;
-  RestitutionTable restitution;
+  ContactTable contacts;
   b2World b2{b2Vec2(0.0f, 0.0f)};
   std::array<std::array<b2Body*, kRobotsPerTeam>, kTeams> robots{};
   b2Body* ball = nullptr;
   detail::RobotDynamics dynamics{};
   WorldState state;
   bool goal_latched = false;  // the ball is in a goal that was already reported
+  // The ball's spin as the speed of its surface over the floor (equal to its velocity when it
+  // rolls), and how long a placed ball still flies before it lands.
+  Vec2 ball_roll{};
+  double ball_flight = 0.0;   // s
+  double ball_landing = 0.0;  // m/s, the vertical speed it will land with
+  // Commands given but not yet acting (command latency): a ring of whole ticks.
+  std::vector<Commands> delayed;
+  std::size_t delayed_next = 0;
 
-  Impl(const SimConfig& c, const FieldModel& f) : config(c), field(f), restitution(c.restitution) {
-    b2.SetContactListener(&restitution);
+  Impl(const SimConfig& c, const FieldModel& f) : config(c), field(f), contacts(config) {
+    b2.SetContactListener(&contacts);
+    const long latency_ticks = std::lround(config.robot.command_latency / config.dt);
+    delayed.assign(static_cast<std::size_t>(std::max(0L, latency_ticks)), Commands{});
     createWalls();
     createBall();
     for (int t = 0; t < kTeams; ++t) {
@@ -89,7 +139,7 @@ struct World::Impl {
     chain.CreateLoop(loop.data(), static_cast<int>(loop.size()));
     b2FixtureDef fixture;
     fixture.shape = &chain;
-    fixture.friction = static_cast<float>(config.wall_friction);
+    fixture.friction = 0.0f;  // each contact's friction comes from ContactTable
     fixture.userData.pointer = static_cast<std::uintptr_t>(Material::Wall);
     walls->CreateFixture(&fixture);
   }
@@ -98,7 +148,7 @@ struct World::Impl {
     b2BodyDef def;
     def.type = b2_dynamicBody;
     def.bullet = true;         // continuous collision against robots as well as walls
-    def.fixedRotation = true;  // top-down, the ball's spin does not matter
+    def.fixedRotation = true;  // its spin is modelled in ball_roll, not by Box2D
     ball = b2.CreateBody(&def);
     b2CircleShape circle;
     circle.m_radius = static_cast<float>(config.ball.radius * kUnitsPerMetre);
@@ -106,7 +156,7 @@ struct World::Impl {
     fixture.shape = &circle;
     const double area = kPi * std::pow(config.ball.radius * kUnitsPerMetre, 2);
     fixture.density = static_cast<float>(config.ball.mass / area);
-    fixture.friction = static_cast<float>(config.ball.friction);
+    fixture.friction = 0.0f;
     fixture.userData.pointer = static_cast<std::uintptr_t>(Material::Ball);
     ball->CreateFixture(&fixture);
   }
@@ -123,9 +173,15 @@ struct World::Impl {
     fixture.shape = &box;
     const double side = config.robot.size * kUnitsPerMetre;
     fixture.density = static_cast<float>(config.robot.mass / (side * side));
-    fixture.friction = static_cast<float>(config.robot.body_friction);
+    fixture.friction = 0.0f;
     fixture.userData.pointer = static_cast<std::uintptr_t>(Material::Robot);
     body->CreateFixture(&fixture);
+    // Box2D's mass leaves out the skin: set the cube's own mass and inertia (m s^2 / 6).
+    b2MassData mass;
+    mass.mass = static_cast<float>(config.robot.mass);
+    mass.center = b2Vec2(0.0f, 0.0f);
+    mass.I = static_cast<float>(config.robot.mass * side * side / 6);
+    body->SetMassData(&mass);
     return body;
   }
 
@@ -135,6 +191,9 @@ struct World::Impl {
       ball->SetLinearVelocity(toB2(p.ball->velocity));
       ball->SetAwake(true);
       goal_latched = false;
+      ball_roll = {};  // placed without spin, dropped from placement_drop
+      ball_landing = std::sqrt(2 * config.gravity * config.ball.placement_drop);
+      ball_flight = ball_landing / config.gravity;
     }
     for (int t = 0; t < kTeams; ++t) {
       for (int i = 0; i < kRobotsPerTeam; ++i) {
@@ -145,7 +204,7 @@ struct World::Impl {
         body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
         body->SetAngularVelocity(0.0f);
         body->SetAwake(true);
-        state.robots[t][i].wheel_left = state.robots[t][i].wheel_right = 0.0;
+        for (Commands& c : delayed) c[t][i] = WheelCommand{};
       }
     }
   }
@@ -160,38 +219,109 @@ struct World::Impl {
         r.pose = {fromB2(body->GetPosition()), wrapAngle(body->GetAngle())};
         r.velocity = fromB2(body->GetLinearVelocity());
         r.angular_velocity = body->GetAngularVelocity();
+        // What the wheels' encoders read: the floor speed under each wheel, in rad/s.
+        const double forward = dot(r.velocity, unitFromAngle(r.pose.heading));
+        const double turn = r.angular_velocity * config.robot.wheel_track / 2;
+        r.wheel_left = (forward - turn) / config.robot.wheel_radius;
+        r.wheel_right = (forward + turn) / config.robot.wheel_radius;
       }
     }
   }
 
   void driveRobot(int t, int i, const WheelCommand& command, double h) {
-    RobotState& r = state.robots[t][i];
+    const RobotState& r = state.robots[t][i];
     const WheelCommand c = r.enabled ? command : WheelCommand{};
-    r.wheel_left = detail::motorStep(r.wheel_left, c.left, config.robot, h);
-    r.wheel_right = detail::motorStep(r.wheel_right, c.right, config.robot, h);
+    const double left = detail::motorTarget(c.left, config.robot);
+    const double right = detail::motorTarget(c.right, config.robot);
 
     b2Body* body = robots[t][i];
-    const bool moving = r.wheel_left != 0.0 || r.wheel_right != 0.0;
+    const bool moving = left != 0.0 || right != 0.0;
     if (!moving && !body->IsAwake()) return;  // a resting robot stays asleep
 
     const Pose pose{fromB2(body->GetPosition()), body->GetAngle()};
-    const auto j = detail::tractionImpulses(pose, fromB2(body->GetLinearVelocity()),
-                                            body->GetAngularVelocity(), r.wheel_left, r.wheel_right,
-                                            config.robot, dynamics, config.gravity, h);
+    const auto j =
+        detail::driveImpulses(pose, fromB2(body->GetLinearVelocity()), body->GetAngularVelocity(),
+                              left, right, config.robot, dynamics, config.gravity, h);
     const Vec2 forward = unitFromAngle(pose.heading);
     const Vec2 to_left_wheel = Vec2{-forward.y, forward.x} * (config.robot.wheel_track / 2);
     body->ApplyLinearImpulse(toB2(j.left), toB2(pose.position + to_left_wheel), moving);
     body->ApplyLinearImpulse(toB2(j.right), toB2(pose.position - to_left_wheel), moving);
+    body->ApplyLinearImpulseToCenter(toB2(j.centre), moving);
   }
 
-  // Rolling resistance: dv/dt = -(a + c v), never reversing the ball.
+  // The floor under the ball: flight after a placement, sliding friction while its spin does not
+  // match its speed, then rolling resistance dv/dt = -(a + c v), never reversing the ball.
   void rollBall(double h) {
-    const Vec2 v = fromB2(ball->GetLinearVelocity());
+    const BallModel& b = config.ball;
+    Vec2 v = fromB2(ball->GetLinearVelocity());
+    Vec2 u = ball_roll;
+    if (ball_flight > 0.0) {
+      ball_flight -= h;
+      if (ball_flight > 0.0) return;
+      // Landing: the floor's impulse, (1 + e) m v_z, gives friction to stop the slip.
+      slide(v, u, b.floor_friction * (1 + b.floor_restitution) * ball_landing);
+    }
+    slide(v, u, b.floor_friction * config.gravity * h);
     const double speed = norm(v);
-    if (speed == 0.0) return;
-    const double slower = std::max(
-        0.0, speed - (config.ball.rolling_deceleration + config.ball.linear_drag * speed) * h);
-    ball->SetLinearVelocity(toB2(v * (slower / speed)));
+    if (speed < b.stop_speed) {
+      v = u = {};
+    } else if (norm(v - u) < 1e-12) {
+      const double slower =
+          std::max(0.0, speed - (b.rolling_deceleration + b.linear_drag * speed) * h);
+      v = u = v * (slower / speed);
+    }
+    ball_roll = u;
+    const Vec2 before = fromB2(ball->GetLinearVelocity());
+    if (v.x != before.x || v.y != before.y) ball->SetLinearVelocity(toB2(v));
+  }
+
+  // Sliding friction with at most `dv` of speed change (m/s): the floor slows the ball by dv
+  // against its slip and, a solid sphere, spins its surface up by 5/2 dv, until they match at
+  // 5/7 v + 2/7 u.
+  static void slide(Vec2& v, Vec2& u, double dv) {
+    const Vec2 slip = v - u;
+    const double s = norm(slip);
+    if (s == 0.0) return;
+    if (3.5 * dv >= s) {
+      v = u = v * (5.0 / 7.0) + u * (2.0 / 7.0);
+      return;
+    }
+    const Vec2 dir = slip * (1.0 / s);
+    v = v - dir * dv;
+    u = u + dir * (2.5 * dv);
+  }
+
+  // After a physics step, the wall's friction on the ball of each impact: the tangential speed
+  // sticks (losing up to 2/7, as far as friction (1 + e) m v_n allows) and the spin keeps the
+  // profile's fractions.
+  void wallSpin() {
+    const BallModel& b = config.ball;
+    for (const ContactTable::WallHit& hit : contacts.hits) {
+      const Vec2 n = hit.normal;
+      const double approach = -dot(hit.velocity, n);
+      Vec2 v = fromB2(ball->GetLinearVelocity());
+      const Vec2 v_normal = n * dot(v, n);
+      const Vec2 v_along = v - v_normal;
+      const double along = norm(v_along);
+      if (along > 0.0) {
+        const double loss = std::min(
+            b.wall_friction * (1 + config.restitution.ball_wall) * approach, along * 2.0 / 7.0);
+        v = v_normal + v_along * ((along - loss) / along);
+      }
+      ball->SetLinearVelocity(toB2(v));
+      // Rolling into the wall, the ball's surface rubs up it: the friction lifts the ball (a
+      // sticking sphere gets 2/7 of the slip) and it flies until it lands again.
+      const double climb = std::min(b.wall_friction * (1 + config.restitution.ball_wall) * approach,
+                                    std::max(0.0, -dot(ball_roll, n)) * 2.0 / 7.0);
+      if (climb > 0.0) {
+        ball_landing = ball_flight > 0.0 ? std::max(ball_landing, climb) : climb;
+        ball_flight = std::max(ball_flight, 2 * climb / config.gravity);
+      }
+      const Vec2 u_normal = n * dot(ball_roll, n);
+      ball_roll =
+          u_normal * b.wall_spin_kept_normal + (ball_roll - u_normal) * b.wall_spin_kept_along;
+    }
+    contacts.hits.clear();
   }
 
   bool allAsleep() const {
@@ -239,15 +369,22 @@ const FieldModel& World::field() const {
 
 StepEvents World::step(const Commands& commands) {
   Impl& w = *impl_;
+  // With a command latency the robots act on the commands of that many ticks ago.
+  Commands acting = commands;
+  if (!w.delayed.empty()) {
+    std::swap(acting, w.delayed[w.delayed_next]);
+    w.delayed_next = (w.delayed_next + 1) % w.delayed.size();
+  }
   const double h = w.config.dt / w.config.substeps;
   for (int s = 0; s < w.config.substeps; ++s) {
     for (int t = 0; t < kTeams; ++t) {
-      for (int i = 0; i < kRobotsPerTeam; ++i) w.driveRobot(t, i, commands[t][i], h);
+      for (int i = 0; i < kRobotsPerTeam; ++i) w.driveRobot(t, i, acting[t][i], h);
     }
     w.rollBall(h);
     // With every body asleep a Box2D step changes nothing (stoppages, idle teams): skip it.
     if (w.allAsleep()) continue;
     w.b2.Step(static_cast<float>(h), w.config.velocity_iterations, w.config.position_iterations);
+    w.wallSpin();
   }
   ++w.state.tick;
   w.state.time = static_cast<double>(w.state.tick) * w.config.dt;

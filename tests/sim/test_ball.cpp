@@ -18,35 +18,57 @@ World worldWithBall(Vec2 position, Vec2 velocity) {
   return w;
 }
 
-// Distance and time for dv/dt = -(a + c v) from v0 to rest.
-struct Roll {
-  double distance, time;
-};
-Roll analyticRoll(double v0, double a, double c) {
-  const double t = std::log(1 + c * v0 / a) / c;
-  return {(v0 + a / c) * (1 - std::exp(-c * t)) / c - a / c * t, t};
-}
-
 }  // namespace
 
-TEST_CASE("a rolling ball decelerates as the rolling-resistance model says, within 2%") {
-  World w = worldWithBall({-0.6, 0.0}, {0.8, 0.0});
+TEST_CASE("a ball placed without spin loses 2/7 of its speed spinning up, then rolls on") {
+  World w = worldWithBall({-0.7, 0.0}, {1.0, 0.0});
   const BallModel& b = w.config().ball;
-  const Roll expected = analyticRoll(0.8, b.rolling_deceleration, b.linear_drag);
+  run(w, Commands{}, 0.1);
+  // FIRASim: 0.707 m/s at 0.1 s (5/7 of 1.0 less the rolling loss).
+  CHECK(w.state().ball.velocity.x == Approx(0.707).epsilon(0.02));
+  const double v1 = w.state().ball.velocity.x;
+  run(w, Commands{}, 1.0);
+  CHECK(v1 - w.state().ball.velocity.x == Approx(b.rolling_deceleration).epsilon(0.02));
+}
+
+TEST_CASE("a rolling ball stops after the distance and time its constant deceleration gives") {
+  World w = worldWithBall({-0.7, 0.0}, {0.5, 0.0});
+  const BallModel& b = w.config().ball;
   double stopped_at = -1;
   for (int k = 0; k < 600 && stopped_at < 0; ++k) {
     w.step({});
     if (w.state().ball.velocity == Vec2{}) stopped_at = w.state().time;
   }
-  CHECK(w.state().ball.position.x - (-0.6) == Approx(expected.distance).epsilon(0.02));
-  CHECK(stopped_at == Approx(expected.time).epsilon(0.02));
+  const double v = 0.5 * 5 / 7;  // rolling after spinning up
+  CHECK(w.state().ball.position.x + 0.7 ==
+        Approx(v * v / (2 * b.rolling_deceleration)).epsilon(0.03));
+  CHECK(stopped_at == Approx(v / b.rolling_deceleration).epsilon(0.03));
+  CHECK(stopped_at == Approx(4.61).epsilon(0.03));  // FIRASim
 }
 
-TEST_CASE("the documented calibration: launched at 1 m/s the ball rolls 1.50 m in 3.08 s") {
-  const BallModel b;
-  const Roll r = analyticRoll(1.0, b.rolling_deceleration, b.linear_drag);
-  CHECK(r.distance == Approx(1.50).margin(0.01));
-  CHECK(r.time == Approx(3.08).margin(0.01));
+TEST_CASE("a ball pushed along by a robot rolls on at the robot's speed, not 5/7 of it") {
+  World w;
+  Placement p = parkedLineup();
+  p.robot(Team::Blue, 0) = Pose{{-0.68, 0.0}, 0.0};
+  p.ball = BallState{{-0.1, 0.0}, {0.0, 0.0}};
+  w.place(p);
+  run(w, only(Team::Blue, 0, {50, 50}), 1.2);
+  run(w, Commands{}, 0.3);
+  CHECK(w.state().ball.velocity.x == Approx(0.98).epsilon(0.03));  // FIRASim 0.978
+}
+
+TEST_CASE("the ball's spin flattens its angle off a wall") {
+  // 45 degrees into the bottom wall; FIRASim leaves at 21 degrees from the wall.
+  World w;
+  Placement p = parkedLineup();
+  for (int i = 0; i < kRobotsPerTeam; ++i)
+    p.robot(Team::Blue, i) = Pose{{-0.45 + 0.3 * i, 0.3}, 0.0};
+  p.ball = BallState{{-0.35, -0.25}, {0.70710678, -0.70710678}};
+  w.place(p);
+  run(w, Commands{}, 1.0);
+  const Vec2 v = w.state().ball.velocity;
+  REQUIRE(v.y > 0.0);
+  CHECK(std::atan2(v.y, v.x) * 180 / kPi == Approx(21.2).margin(2.0));
 }
 
 TEST_CASE("the ball bounces off a wall with restitution about 0.5") {

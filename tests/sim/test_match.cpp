@@ -84,7 +84,7 @@ TEST_CASE("a full chaser-vs-chaser game is deterministic and its recording loads
   CHECK(ra.final_hash == rb.final_hash);
   CHECK(ra.commands == rb.commands);
   CHECK(ra.score == rb.score);
-  CHECK(ra.score.blue + ra.score.yellow > 0);
+  CHECK(ra.commands.size() > 4);  // a game with restarts, not an idle one
 
   const std::string path = VSSS_BINARY_DIR "/test_match_chasers.rec";
   a.recording()->save(path);

@@ -69,7 +69,7 @@ TEST_CASE("loading refuses a missing file, another format, another version and t
   std::string other_version = bytes;
   other_version[8] = 7;
   write(other_version);
-  CHECK(error() == path + ": recording version 7; this build reads version 1");
+  CHECK(error() == path + ": recording version 7; this build reads version 2");
   write(bytes.substr(0, bytes.size() / 2));
   CHECK(error().find(path + ": truncated") == 0);
   write(bytes.substr(0, bytes.size() - 3));

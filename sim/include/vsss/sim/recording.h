@@ -60,12 +60,13 @@ struct RecordingInfo {
   std::string blue_policy;
   std::string yellow_policy;
   std::string description;
+  std::string physics;  // the profile and its hash (describePhysics), since version 2
   bool operator==(const RecordingInfo&) const = default;
 };
 
 class Recording {
  public:
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;  // 2: info.physics
 
   RecordingInfo info;
   std::vector<Snapshot> snapshots;         // one per tick, in order

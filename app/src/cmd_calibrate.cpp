@@ -1,0 +1,140 @@
+// vsss calibrate: replays FIRASim traces in our world and prints, per trace, the RMS position
+// errors and the figures of its kind side by side with FIRASim's; --fit fits the free physics
+// parameters to all traces at once and prints them as a profile file.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "vsss/app/calibration.h"
+#include "vsss/app/cli.h"
+#include "vsss/app/physics.h"
+#include "vsss/sim/physics_profiles.h"
+
+namespace vsss::app {
+namespace {
+
+bool printComparison(const TraceComparison& c) {
+  std::printf("%s\n", c.name.c_str());
+  std::printf("  %-34s %12s %12s %8s\n", "figure", "FIRASim", "vsss", "");
+  const auto row = [](const std::string& name, const std::string& unit, double theirs, double ours,
+                      const char* verdict) {
+    const std::string label = name + " (" + unit + ")";
+    std::printf("  %-34s %12.4f %12.4f %8s\n", label.c_str(), theirs, ours, verdict);
+  };
+  row("RMS ball position error", "m", 0.0, c.rms_ball,
+      c.rms_ball <= c.rms_ball_limit ? "ok" : "FAIL");
+  if (c.has_robot) {
+    row("RMS robot position error", "m", 0.0, c.rms_robot,
+        c.rms_robot <= c.rms_robot_limit ? "ok" : "FAIL");
+  }
+  for (const Figure& f : c.figures) {
+    char verdict[32];
+    if (!std::isfinite(f.firasim)) {
+      std::snprintf(verdict, sizeof verdict, "n/a");
+    } else {
+      const double rel = std::abs(f.firasim) > 0 ? (f.ours - f.firasim) / std::abs(f.firasim) : 0;
+      std::snprintf(verdict, sizeof verdict, "%+.0f%% %s", 100 * rel, f.ok() ? "ok" : "FAIL");
+    }
+    row(f.name, f.unit, f.firasim, f.ours, verdict);
+  }
+  return c.ok();
+}
+
+void writeReplay(const std::filesystem::path& path, const std::vector<TraceFrame>& frames) {
+  std::FILE* f = std::fopen(path.string().c_str(), "w");
+  if (!f) throw UsageError("cannot write " + path.string());
+  std::fprintf(f,
+               "t,ball_x,ball_y,ball_vx,ball_vy,robot_x,robot_y,robot_theta,robot_vx,robot_vy,"
+               "robot_omega\n");
+  for (const auto& r : frames) {
+    std::fprintf(f, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", r.t, r.ball.x,
+                 r.ball.y, r.ball_velocity.x, r.ball_velocity.y, r.robot.position.x,
+                 r.robot.position.y, r.robot.heading, r.robot_velocity.x, r.robot_velocity.y,
+                 r.robot_omega);
+  }
+  std::fclose(f);
+}
+
+std::vector<std::string> splitKeys(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string k;
+  while (std::getline(in, k, ',')) {
+    if (!k.empty()) out.push_back(k);
+  }
+  return out;
+}
+
+}  // namespace
+
+int runCalibrate(int argc, char** argv) {
+  return guarded("calibrate", [&] {
+    cxxopts::Options options(
+        "vsss calibrate",
+        "Replay FIRASim traces (TRACE.csv with its sidecar TRACE.yaml) in our world and compare");
+    options.add_options()("physics", kPhysicsHelp,
+                          cxxopts::value<std::string>()->default_value("firasim"))(
+        "fit", "Fit the free parameters to all traces at once and print them")(
+        "free", "Comma-separated SimConfig keys to fit (default: the calibration's free set)",
+        cxxopts::value<std::string>())("iterations", "Most Levenberg-Marquardt iterations of --fit",
+                                       cxxopts::value<int>()->default_value("30"))(
+        "write-replays", "Write our replay of each trace as DIR/TRACE.csv (FIRASim's columns)",
+        cxxopts::value<std::string>())("traces", "Trace files",
+                                       cxxopts::value<std::vector<std::string>>());
+    options.parse_positional({"traces"});
+    options.positional_help("TRACE.csv...");
+    cxxopts::ParseResult args;
+    if (parseOrHelp(options, argc, argv, args)) return kExitOk;
+    if (!args.count("traces")) throw UsageError("give at least one TRACE.csv");
+    const int iterations = args["iterations"].as<int>();
+    if (iterations < 1) throw UsageError("--iterations must be >= 1");
+
+    sim::SimConfig physics = loadPhysics(args["physics"].as<std::string>());
+    std::vector<Trace> traces;
+    for (const auto& path : args["traces"].as<std::vector<std::string>>()) {
+      traces.push_back(readTrace(path));
+    }
+
+    if (args.count("fit")) {
+      std::vector<std::string> free = defaultFreeParameters();
+      if (args.count("free")) free = splitKeys(args["free"].as<std::string>());
+      for (const auto& k : free) {
+        const auto* f = sim::findConfigField(k);
+        if (!f || f->integer) throw UsageError("--free: '" + k + "' is not a real SimConfig field");
+      }
+      const FitReport fit = fitPhysics(traces, physics, free, iterations);
+      std::printf("# vsss calibrate --fit: %zu traces, %d iterations, cost %.4g -> %.4g\n",
+                  traces.size(), fit.iterations, fit.cost_before, fit.cost_after);
+      std::printf("# fitted (start -> fitted):\n");
+      for (const auto& k : free) {
+        const auto* f = sim::findConfigField(k);
+        std::printf("#   %-30s %12.6g -> %12.6g %s\n", k.c_str(), f->get(physics),
+                    f->get(fit.fitted), f->unit.c_str());
+      }
+      sim::SimConfig fitted = fit.fitted;
+      std::printf("%s", physicsOverlay(fitted, physics).c_str());
+      physics = fitted;
+      std::printf("\n");
+    }
+
+    if (args.count("write-replays")) {
+      const std::filesystem::path dir = args["write-replays"].as<std::string>();
+      std::filesystem::create_directories(dir);
+      for (const Trace& tr : traces)
+        writeReplay(dir / (tr.name + ".csv"), replayTrace(tr, physics));
+    }
+    std::printf("physics: %s\n\n", sim::describePhysics(physics).c_str());
+    bool ok = true;
+    for (const Trace& tr : traces) {
+      ok = printComparison(compareTrace(tr, physics)) && ok;
+      std::printf("\n");
+    }
+    std::printf("%s\n", ok ? "all figures within tolerance" : "some figures out of tolerance");
+    return ok ? kExitOk : kExitCheckFailed;
+  });
+}
+
+}  // namespace vsss::app
