@@ -20,9 +20,9 @@ target_link_libraries(bench_tournament PRIVATE vsss_app)
 vsss_target_defaults(bench_tournament)
 
 add_executable(bench_keeper_battery bench_keeper_battery.cpp)
-target_link_libraries(bench_keeper_battery PRIVATE vsss_strategy)
+target_link_libraries(bench_keeper_battery PRIVATE vsss_app)
 vsss_target_defaults(bench_keeper_battery)
 
 add_executable(bench_attack_battery bench_attack_battery.cpp)
-target_link_libraries(bench_attack_battery PRIVATE vsss_strategy)
+target_link_libraries(bench_attack_battery PRIVATE vsss_app)
 vsss_target_defaults(bench_attack_battery)

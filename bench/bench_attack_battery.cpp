@@ -2,7 +2,7 @@
 // against a keeper-only defence (the opponents' goalkeeper is our own goalkeeper behaviour; their
 // field robots are switched off and parked in our corners). Prints the goal rate and the time to
 // goal per layout group, for each coach.
-// Usage: bench_attack_battery [seconds per layout, default 30]
+// Usage: bench_attack_battery [seconds per layout, default 30] [--physics NAME|FILE.yaml]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "vsss/app/physics.h"
 #include "vsss/sim/match.h"
+#include "vsss/sim/physics_profiles.h"
 #include "vsss/strategy/bt_coach.h"
 #include "vsss/strategy/coached_team.h"
 #include "vsss/strategy/fsm_coach.h"
@@ -19,6 +21,8 @@
 namespace {
 
 using namespace vsss;
+
+sim::SimConfig g_physics;  // --physics
 using sim::Vec2;
 using strategy::Role;
 
@@ -74,6 +78,7 @@ struct Run {
 
 Run play(const std::string& coach, const Layout& l, std::uint64_t seed, double limit) {
   sim::MatchConfig config;
+  config.sim = g_physics;
   config.seed = seed;
   config.referee.automatic = false;
   config.begin_with_kickoff = false;
@@ -132,7 +137,20 @@ struct Tally {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double limit = argc > 1 ? std::atof(argv[1]) : 30.0;
+  double limit = 30.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--physics" && i + 1 < argc) {
+      try {
+        g_physics = app::loadPhysics(argv[++i]);
+      } catch (const app::PhysicsError& e) {
+        std::fprintf(stderr, "bench_attack_battery: --physics: %s\n", e.what());
+        return 2;
+      }
+    } else {
+      limit = std::atof(argv[i]);
+    }
+  }
   if (!(limit > 0.0)) {
     std::fprintf(stderr, "bench_attack_battery: seconds per layout must be > 0\n");
     return 2;
@@ -140,8 +158,8 @@ int main(int argc, char** argv) {
   const std::vector<Layout> all = layouts();
   std::printf(
       "attack battery: %zu layouts, %.0f s each, against a keeper-only defence, vision "
-      "noise 2 mm / 0.01 rad\n",
-      all.size(), limit);
+      "noise 2 mm / 0.01 rad, physics %s\n",
+      all.size(), limit, sim::describePhysics(g_physics).c_str());
   std::printf("%-5s %-12s %6s %6s %10s %8s %8s %6s %6s\n", "coach", "layouts", "runs", "goals",
               "goal rate", "mean s", "median s", "own", "stuck");
   for (const char* coach : {"bt", "fsm"}) {

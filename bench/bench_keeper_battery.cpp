@@ -2,7 +2,8 @@
 // banked off a side wall, and a second shot right after each save. Prints the save rate per kind
 // and speed and what beat the keeper. The keeper is the coach's own (BT or FSM, same behaviour);
 // the field defenders are switched off and parked up the field, so only the keeper defends.
-// Usage: bench_keeper_battery [bt|fsm] [--list]   (--list: one line per goal conceded)
+// Usage: bench_keeper_battery [bt|fsm] [--list] [--physics NAME|FILE.yaml]
+// (--list: one line per goal conceded)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,8 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "vsss/app/physics.h"
 #include "vsss/sim/builtin_policies.h"
 #include "vsss/sim/match.h"
+#include "vsss/sim/physics_profiles.h"
 #include "vsss/strategy/bt_coach.h"
 #include "vsss/strategy/coached_team.h"
 #include "vsss/strategy/fsm_coach.h"
@@ -21,6 +24,8 @@
 namespace {
 
 using namespace vsss;
+
+sim::SimConfig g_physics;  // --physics
 using sim::Vec2;
 
 enum class Kind { Direct, Banked, Second };
@@ -71,6 +76,7 @@ std::unique_ptr<strategy::CoachedTeam> keeperTeam(const std::string& coach) {
 
 std::unique_ptr<sim::Match> newMatch(const std::string& coach, std::uint64_t seed, Vec2 ball) {
   sim::MatchConfig config;
+  config.sim = g_physics;
   config.seed = seed;
   config.referee.automatic = false;
   config.begin_with_kickoff = false;
@@ -221,6 +227,13 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--list") {
       list = true;
+    } else if (a == "--physics" && i + 1 < argc) {
+      try {
+        g_physics = app::loadPhysics(argv[++i]);
+      } catch (const app::PhysicsError& e) {
+        std::fprintf(stderr, "bench_keeper_battery: --physics: %s\n", e.what());
+        return 2;
+      }
     } else if (a == "bt" || a == "fsm") {
       coach = a;
     } else {
@@ -277,8 +290,8 @@ int main(int argc, char** argv) {
 
   std::printf(
       "keeper battery: %s coach's goalkeeper alone, %d shots (%zu on the grid + second "
-      "shots), vision noise 2 mm / 0.01 rad\n",
-      coach.c_str(), total.shots, shots.size());
+      "shots), vision noise 2 mm / 0.01 rad, physics %s\n",
+      coach.c_str(), total.shots, shots.size(), sim::describePhysics(g_physics).c_str());
   std::printf("%-8s %6s %6s %6s %6s %6s %10s\n", "kind", "m/s", "shots", "saved", "goals", "wide",
               "save rate");
   for (int k = 0; k < 3; ++k) {
