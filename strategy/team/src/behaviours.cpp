@@ -243,6 +243,22 @@ std::optional<RobotAction> Behaviours::unstick(const Context& c, bool may_enter_
   if (pinned && stall.since < 0) stall.since = now;
   if (stall.since >= 0 && now - stall.since > p_.stall_time) {
     stall.backoff_until = now + p_.backoff_time;
+    // A heavy robot behind the ball does not yield (FIRASim's robots weigh 2.4 kg): push the
+    // ball past it, turned away from the nearest other robot.
+    stall.detour_until = stall.backoff_until + p_.detour_time;
+    const Vec2 push = (ball - here) / std::max(1e-6, to_ball);
+    double nearest = 1e9;
+    Vec2 blocker = ball + push;
+    for (int i = 0; i < sim::kRobotsPerTeam; ++i) {
+      for (const auto* r : {&c.obs.opponents[i], i != c.id ? &c.obs.own[i] : nullptr}) {
+        if (r && sim::distance(r->pose.position, ball) < nearest) {
+          nearest = sim::distance(r->pose.position, ball);
+          blocker = r->pose.position;
+        }
+      }
+    }
+    const Vec2 across{-push.y, push.x};
+    stall.detour_side = sim::dot(blocker - ball, across) > 0 ? -1.0 : 1.0;
     stall.since = -1.0;
   }
   if (now >= stall.backoff_until) return std::nullopt;
@@ -254,6 +270,9 @@ std::optional<RobotAction> Behaviours::unstick(const Context& c, bool may_enter_
 
 RobotAction Behaviours::pushBallTo(const Context& c, Vec2 aim, bool may_enter_their_area) {
   const Vec2 ball = c.obs.ball.position;
+  if (c.obs.time < stall_[c.id].detour_until) {
+    aim = ball + sim::rotate(aim - ball, stall_[c.id].detour_side * p_.detour_angle);
+  }
   if (keeperSweeps(c) || inArea(c.field, sim::Side::Left, c.ball, p_.keeper_ball_margin)) {
     // The ball is the keeper's: contesting it at the edge of our area gets a field robot pushed
     // in (a penalty). Wait clear of the area, between the ball and the middle, out of the

@@ -45,6 +45,8 @@ struct BehaviourParams {
   // A robot pushing a ball that does not move (pinned against a robot or a wall) backs off.
   double stall_time = 0.6;       // s of pushing without moving before backing off
   double backoff_time = 0.35;    // s spent backing off
+  double detour_time = 1.5;      // s after that the push aims past the blocker
+  double detour_angle = 0.9;     // rad the push is turned away from the blocker
   double ball_lookahead = 0.12;  // s the ball is led by when approaching it
   // A robot with a corner on a wall that is told to turn may be wedged: the wall stops the turn,
   // and the controller does not drive until it has turned. It then drives along its own axis,
@@ -106,6 +108,9 @@ class Behaviours {
   struct Stall {
     double since = -1.0;          // s when the robot started pushing without moving, or -1
     double backoff_until = -1.0;  // s
+    // After backing off, the next push goes past whatever pinned the ball, to this side of it.
+    double detour_until = -1.0;  // s
+    double detour_side = 1.0;    // +1: turn the push counter-clockwise, -1 clockwise
   };
 
   BehaviourParams p_;
