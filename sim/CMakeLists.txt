@@ -7,6 +7,7 @@ vsss_library(vsss_sim
     src/match.cpp
     src/match_statistics.cpp
     src/overlap.cpp
+    src/physics_profiles.cpp
     src/placement_rules.cpp
     src/recording.cpp
     src/referee.cpp

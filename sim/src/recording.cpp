@@ -236,6 +236,7 @@ void Recording::save(const std::string& path) const {
   w.str(info.blue_policy);
   w.str(info.yellow_policy);
   w.str(info.description);
+  w.str(info.physics);
 
   w.u64(snapshots.size());
   for (const Snapshot& s : snapshots) {
@@ -288,6 +289,7 @@ Recording Recording::load(const std::string& path) {
   rec.info.yellow_policy = r.str();
   rec.info.description = r.str();
   if (!(rec.info.dt > 0.0 && rec.info.dt <= 1.0)) r.fail("corrupt (dt is not in (0, 1] s)");
+  rec.info.physics = r.str();
 
   // Bytes of the smallest snapshot, event and label change on disk.
   constexpr std::uint64_t kMinSnapshot = 8 + 8 + 32 + 6 * 65 + 9 + 12 + 6;
