@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "vsss/app/cli.h"
 #include "vsss/app/match_report.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/sim/match.h"
 
@@ -26,7 +27,8 @@ int runMatch(int argc, char** argv) {
         cxxopts::value<double>()->default_value("0.002"))(
         "heading-noise", "Gaussian vision noise on headings, rad (>= 0)",
         cxxopts::value<double>()->default_value("0.01"))(
-        "latency", "Vision latency in ticks (>= 0)", cxxopts::value<int>()->default_value("0"));
+        "latency", "Vision latency in ticks (>= 0)", cxxopts::value<int>()->default_value("0"))(
+        "physics", kPhysicsHelp, cxxopts::value<std::string>()->default_value("firasim"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("blue") || !args.count("yellow")) {
@@ -48,6 +50,7 @@ int runMatch(int argc, char** argv) {
     config.vision.heading_sd = args["heading-noise"].as<double>();
     config.vision.latency_ticks = args["latency"].as<int>();
     config.record = args.count("record") > 0;
+    config.sim = loadPhysics(args["physics"].as<std::string>());
     config.description = "vsss match --blue " + blue + " --yellow " + yellow + " --seed " +
                          std::to_string(config.seed);
     sim::Match match(config, makePolicy(blue), makePolicy(yellow));

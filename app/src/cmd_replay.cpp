@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "vsss/app/cli.h"
 #include "vsss/app/frames.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/scenario.h"
 #include "vsss/app/scenario_runner.h"
 
@@ -19,7 +20,9 @@ int runReplay(int argc, char** argv) {
         "to", "End of the window, s", cxxopts::value<double>())(
         "every", "Draw every K-th tick (K >= 1)", cxxopts::value<int>()->default_value("1"))(
         "out", "Output directory", cxxopts::value<std::string>())(
-        "seed", "Match seed instead of the file's", cxxopts::value<std::uint64_t>());
+        "seed", "Match seed instead of the file's", cxxopts::value<std::uint64_t>())(
+        "physics", "Physics instead of the file's: a profile (firasim, real-robot) or a YAML file",
+        cxxopts::value<std::string>());
     options.parse_positional({"file"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
@@ -27,6 +30,7 @@ int runReplay(int argc, char** argv) {
     if (!args.count("out")) throw UsageError("--out DIR is required");
     Scenario s = loadScenario(args["file"].as<std::string>());
     if (args.count("seed")) s.seed = args["seed"].as<std::uint64_t>();
+    if (args.count("physics")) s.physics = loadPhysics(args["physics"].as<std::string>());
     const double from = args["from"].as<double>();
     const double to = args.count("to") ? args["to"].as<double>() : s.time_limit;
     if (!(from >= 0.0) || !(to >= from)) throw UsageError("need 0 <= --from <= --to");

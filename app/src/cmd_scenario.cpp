@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/scenario.h"
 #include "vsss/app/scenario_report.h"
 #include "vsss/app/scenario_runner.h"
@@ -22,11 +24,15 @@ int runScenarioCommand(int argc, char** argv) {
         "report", "Write a failure report per failed scenario under DIR",
         cxxopts::value<std::string>())("junit", "Write JUnit XML to FILE",
                                        cxxopts::value<std::string>())(
-        "seed", "Run with this match seed instead of each file's", cxxopts::value<std::uint64_t>());
+        "seed", "Run with this match seed instead of each file's", cxxopts::value<std::uint64_t>())(
+        "physics", "Physics instead of each file's: a profile (firasim, real-robot) or a YAML file",
+        cxxopts::value<std::string>());
     options.parse_positional({"files"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("files")) throw UsageError("no scenario file given");
+    std::optional<sim::SimConfig> physics;
+    if (args.count("physics")) physics = loadPhysics(args["physics"].as<std::string>());
 
     std::vector<ScenarioOutcome> outcomes;
     bool bad = false, failed = false;
@@ -35,6 +41,7 @@ int runScenarioCommand(int argc, char** argv) {
       try {
         Scenario s = loadScenario(file);
         if (args.count("seed")) s.seed = args["seed"].as<std::uint64_t>();
+        if (physics) s.physics = *physics;
         o.name = s.name;
         const ScenarioResult r = runScenario(s);
         o.passed = r.passed;

@@ -7,6 +7,8 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/physics.h"
+#include "vsss/sim/physics_profiles.h"
 #include "vsss/sim/random.h"
 #include "vsss/sim/world.h"
 
@@ -44,7 +46,8 @@ int runSim(int argc, char** argv) {
         "seed", "Seed of the policy's random numbers",
         cxxopts::value<std::uint64_t>()->default_value("1"))(
         "policy", "Wheel policy: random, idle or spin",
-        cxxopts::value<std::string>()->default_value("random"));
+        cxxopts::value<std::string>()->default_value("random"))(
+        "physics", kPhysicsHelp, cxxopts::value<std::string>()->default_value("firasim"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
 
@@ -55,7 +58,7 @@ int runSim(int argc, char** argv) {
       throw UsageError("unknown policy '" + policy + "' (random, idle, spin)");
     }
 
-    sim::World world;
+    sim::World world(loadPhysics(args["physics"].as<std::string>()));
     sim::Rng rng(args["seed"].as<std::uint64_t>());
     const auto ticks = static_cast<std::int64_t>(seconds / world.config().dt + 0.5);
     const double top = world.config().robot.max_wheel_speed;
@@ -77,6 +80,7 @@ int runSim(int argc, char** argv) {
     std::printf("simulated %.1f s (%" PRId64 " ticks), policy %s, seed %" PRIu64 "\n", s.time,
                 s.tick, policy.c_str(), args["seed"].as<std::uint64_t>());
     std::printf("goals: %d (blue %d, yellow %d)\n", goals, s.score.blue, s.score.yellow);
+    std::printf("physics: %s\n", sim::describePhysics(world.config()).c_str());
     std::printf("state hash: %016" PRIx64 "\n", sim::hashState(s));
     std::printf("real-time factor: %.0fx (%.2f us per tick)\n", s.time / wall,
                 wall / static_cast<double>(s.tick) * 1e6);

@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/tournament.h"
 
 namespace vsss::app {
@@ -119,7 +120,8 @@ int runTournament(int argc, char** argv) {
         "vision-noise", "Gaussian vision noise on positions, m (>= 0)",
         cxxopts::value<double>()->default_value("0.002"))(
         "heading-noise", "Gaussian vision noise on headings, rad (>= 0)",
-        cxxopts::value<double>()->default_value("0.01"));
+        cxxopts::value<double>()->default_value("0.01"))(
+        "physics", kPhysicsHelp, cxxopts::value<std::string>()->default_value("firasim"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     for (const char* required : {"blue", "yellow", "out"}) {
@@ -133,6 +135,7 @@ int runTournament(int argc, char** argv) {
     s.duration = args["duration"].as<double>();
     s.vision_noise = args["vision-noise"].as<double>();
     s.heading_noise = args["heading-noise"].as<double>();
+    s.physics = args["physics"].as<std::string>();
     validate(s);
     const int jobs = args["jobs"].as<int>();
     if (jobs < 1) throw UsageError("--jobs must be >= 1");

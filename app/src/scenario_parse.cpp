@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/app/scenario.h"
 #include "vsss/sim/world.h"
@@ -430,7 +431,7 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   if (!root.IsMap()) throw ScenarioError(file + ":1:1: a scenario must be a mapping");
   r.keys(root, "a scenario",
          {"name", "description", "seed", "time_limit", "teams", "sides", "start", "referee",
-          "vision", "timeline", "expect"});
+          "vision", "timeline", "expect", "physics"});
   Scenario s;
   s.file = file;
   s.name = r.text(r.need(root, "name", "a scenario"), "name");
@@ -442,6 +443,13 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
     r.fail(root["time_limit"], "time_limit must be in (0, 1200] s");
 
   const std::string dir = std::filesystem::path(file).parent_path().string();
+  if (const YAML::Node p = root["physics"]) {
+    try {
+      s.physics = loadPhysics(r.text(p, "physics"), dir);
+    } catch (const PhysicsError& e) {
+      r.fail(p, std::string("physics: ") + e.what());
+    }
+  }
   const YAML::Node teams = r.need(root, "teams", "a scenario");
   r.keys(teams, "teams", {"blue", "yellow"});
   for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {

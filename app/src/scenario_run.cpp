@@ -236,6 +236,7 @@ ScenarioResult runScenario(const Scenario& s, const RunOptions& options) {
   config.referee.automatic = s.automatic_referee;
   config.referee.half_duration = s.half_duration;
   config.vision = s.vision;
+  config.sim = s.physics;
   config.record = true;
   config.description = s.name + " (" + s.file + ")";
   sim::Match m(config, policyFor(s.team(sim::Team::Blue)), policyFor(s.team(sim::Team::Yellow)));

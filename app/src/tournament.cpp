@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "vsss/app/cli.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
+#include "vsss/sim/physics_profiles.h"
 
 namespace vsss::app {
 
@@ -96,6 +98,7 @@ void validate(const TournamentSettings& s) {
   if (!(s.duration > 0.0)) throw UsageError("--duration must be > 0");
   if (!(s.vision_noise >= 0.0)) throw UsageError("--vision-noise must be >= 0");
   if (!(s.heading_noise >= 0.0)) throw UsageError("--heading-noise must be >= 0");
+  loadPhysics(s.physics);  // throws PhysicsError naming the profile or file:line
 }
 
 Shard parseShard(const std::string& text) {
@@ -151,6 +154,7 @@ sim::MatchConfig matchConfig(const TournamentSettings& s, const GamePlan& plan) 
   c.referee.half_duration = s.duration / 2.0;
   c.vision.position_sd = s.vision_noise;
   c.vision.heading_sd = s.heading_noise;
+  c.sim = loadPhysics(s.physics);
   return c;
 }
 
@@ -160,7 +164,8 @@ GameRecord playGame(const TournamentSettings& s, const GamePlan& plan) {
   const bool first_blue = plan.first_colour == sim::Team::Blue;
   g.blue = first_blue ? s.first : s.second;
   g.yellow = first_blue ? s.second : s.first;
-  sim::Match match(matchConfig(s, plan), makePolicy(g.blue), makePolicy(g.yellow));
+  const sim::MatchConfig config = matchConfig(s, plan);
+  sim::Match match(config, makePolicy(g.blue), makePolicy(g.yellow));
   const sim::MatchResult r = match.run();
   g.score = r.score;
   g.goals = r.goals;
@@ -170,6 +175,7 @@ GameRecord playGame(const TournamentSettings& s, const GamePlan& plan) {
   g.time = r.time;
   g.finished = r.finished;
   g.final_hash = r.final_hash;
+  g.physics = sim::describePhysics(config.sim);
   return g;
 }
 
@@ -238,6 +244,7 @@ std::string gameToJson(const GameRecord& g) {
       {"time", g.time},
       {"finished", g.finished},
       {"hash", hex64(g.final_hash)},
+      {"physics", g.physics},
   };
   return j.dump();
 }
@@ -273,6 +280,7 @@ GameRecord gameFromJson(const std::string& line) {
     g.time = j.at("time").get<double>();
     g.finished = j.at("finished").get<bool>();
     g.final_hash = parseHex64(j.at("hash").get<std::string>());
+    g.physics = j.value("physics", std::string());
     if (j.at("difference").get<int>() != g.difference()) {
       throw std::invalid_argument("'difference' disagrees with the score");
     }

@@ -24,7 +24,8 @@ Json settingsJson(const TournamentSettings& s) {
           {"seed", s.seed},
           {"duration", s.duration},
           {"vision_noise", s.vision_noise},
-          {"heading_noise", s.heading_noise}};
+          {"heading_noise", s.heading_noise},
+          {"physics", s.physics}};
 }
 
 TournamentSettings settingsFrom(const Json& j) {
@@ -36,6 +37,7 @@ TournamentSettings settingsFrom(const Json& j) {
   s.duration = j.at("duration").get<double>();
   s.vision_noise = j.at("vision_noise").get<double>();
   s.heading_noise = j.at("heading_noise").get<double>();
+  s.physics = j.value("physics", std::string("firasim"));
   return s;
 }
 

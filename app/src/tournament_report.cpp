@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "vsss/app/html.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/text_file.h"
 #include "vsss/app/tournament.h"
+#include "vsss/sim/physics_profiles.h"
 
 #include "vsss/render/histogram.h"
 
@@ -93,6 +95,7 @@ std::string commandLine(const TournamentSettings& s, const Shard& shard) {
   if (s.duration != 600.0) c += fmt(" --duration %g", s.duration);
   if (s.vision_noise != 0.002) c += fmt(" --vision-noise %g", s.vision_noise);
   if (s.heading_noise != 0.01) c += fmt(" --heading-noise %g", s.heading_noise);
+  if (s.physics != "firasim") c += " --physics " + s.physics;
   if (shard.count > 1) c += fmt(" --shard %d/%d", shard.index, shard.count);
   return c;
 }
@@ -114,7 +117,8 @@ Document buildReport(const TournamentSettings& s, const Shard& shard, const Tour
       (shard.count > 1 ? fmt(" (shard %d/%d of %d)", shard.index, shard.count, s.games) : "") +
       fmt(" of %g s of play each (two halves), vision noise %g m "
           "and %g rad, tournament seed %llu.",
-          s.duration, s.vision_noise, s.heading_noise, static_cast<unsigned long long>(s.seed))});
+          s.duration, s.vision_noise, s.heading_noise, static_cast<unsigned long long>(s.seed)) +
+      " Physics: " + sim::describePhysics(loadPhysics(s.physics)) + " (docs/SIM.md)."});
   intro.blocks.push_back(Paragraph{
       "All numbers are from " + a +
       "'s point of view, whatever colour it wears: the policies swap colours inside each pair "
@@ -379,7 +383,8 @@ Json summaryJson(const TournamentSettings& s, const Shard& shard, const Tourname
         {"seed", s.seed},
         {"duration", s.duration},
         {"vision_noise", s.vision_noise},
-        {"heading_noise", s.heading_noise}}},
+        {"heading_noise", s.heading_noise},
+        {"physics", sim::describePhysics(loadPhysics(s.physics))}}},
       {"results",
        {{"wins", ratioJson(r.wins, r.games, r.wins_ci)},
         {"ties", ratioJson(r.ties, r.games, r.ties_ci)},

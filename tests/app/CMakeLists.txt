@@ -7,6 +7,7 @@ vsss_test(test_app LABEL app
     test_tournament.cpp
     test_tournament_files.cpp
     test_cmd_tournament.cpp
+    test_calibrate.cpp
     ${PROJECT_SOURCE_DIR}/app/src/cmd_tournament.cpp
     ${PROJECT_SOURCE_DIR}/app/src/cmd_merge.cpp
   LIBS vsss_app nlohmann_json::nlohmann_json)

@@ -94,6 +94,7 @@ struct Scenario {
   bool automatic_referee = true;
   double half_duration = 300.0;  // s
   sim::VisionNoise vision;
+  sim::SimConfig physics;               // `physics:` (a profile or a YAML file), default firasim
   std::vector<TimelineEvent> timeline;  // sorted by time
   std::vector<Condition> eventually, always, never;
 

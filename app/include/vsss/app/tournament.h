@@ -26,6 +26,8 @@ struct TournamentSettings {
   double duration = 600.0;      // s of play per game (two halves), > 0
   double vision_noise = 0.002;  // m, Gaussian on positions, >= 0
   double heading_noise = 0.01;  // rad, Gaussian on headings, >= 0
+  // --physics: a profile name or a YAML file.
+  std::string physics = "firasim";
   bool operator==(const TournamentSettings&) const = default;
 };
 
@@ -82,6 +84,7 @@ struct GameRecord {
   double time = 0.0;  // s simulated (play plus stoppages)
   bool finished = false;
   std::uint64_t final_hash = 0;
+  std::string physics;  // the profile and its hash (sim::describePhysics)
 
   int firstGoals() const { return score.of(plan.first_colour); }
   int secondGoals() const { return score.of(sim::other(plan.first_colour)); }
