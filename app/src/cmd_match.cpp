@@ -10,6 +10,7 @@
 #include "vsss/app/input.h"
 #include "vsss/app/match_report.h"
 #include "vsss/app/output_dir.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/sim/match.h"
 
@@ -33,7 +34,8 @@ int runMatch(int argc, char** argv) {
         "heading-noise", "Gaussian vision noise on headings, rad, in [0, pi]",
         cxxopts::value<std::string>()->default_value("0.01"))(
         "latency", "Vision latency in ticks, 0..60",
-        cxxopts::value<std::string>()->default_value("0"));
+        cxxopts::value<std::string>()->default_value("0"))(
+        "physics", kPhysicsHelp, cxxopts::value<std::string>()->default_value("firasim"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("blue") || !args.count("yellow")) {
@@ -55,6 +57,7 @@ int runMatch(int argc, char** argv) {
     // Before the game: a path that cannot be written fails now, not after ten minutes of play.
     std::optional<OutputFile> record;
     if (config.record) record.emplace(args["record"].as<std::string>(), "--record");
+    config.sim = loadPhysics(args["physics"].as<std::string>());
     config.description = "vsss match --blue " + blue + " --yellow " + yellow + " --seed " +
                          std::to_string(config.seed);
     // Checked (and a tree file hashed) before the game; printed so a result names its tree.

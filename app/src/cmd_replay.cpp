@@ -7,6 +7,7 @@
 #include "vsss/app/frames.h"
 #include "vsss/app/input.h"
 #include "vsss/app/output_dir.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/scenario.h"
 #include "vsss/app/scenario_runner.h"
 
@@ -23,7 +24,9 @@ int runReplay(int argc, char** argv) {
         cxxopts::value<std::string>()->default_value("1"))("out", "Output directory",
                                                            cxxopts::value<std::string>())(
         "force", "Replace the frames of another run in --out")(
-        "seed", "Match seed instead of the file's", cxxopts::value<std::string>());
+        "seed", "Match seed instead of the file's", cxxopts::value<std::string>())(
+        "physics", "Physics instead of the file's: a profile (firasim, real-robot) or a YAML file",
+        cxxopts::value<std::string>());
     options.parse_positional({"file"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
@@ -31,6 +34,7 @@ int runReplay(int argc, char** argv) {
     if (!args.count("out")) throw UsageError("--out DIR is required");
     Scenario s = loadScenario(args["file"].as<std::string>());
     if (args.count("seed")) s.seed = flagSeed(args, "seed");
+    if (args.count("physics")) s.physics = loadPhysics(args["physics"].as<std::string>());
     const NumberRange window{0.0, s.time_limit, "s (the scenario's time_limit)"};
     const double from = flagNumber(args, "from", window);
     const double to = args.count("to") ? flagNumber(args, "to", window) : s.time_limit;

@@ -11,6 +11,7 @@
 #include "vsss/app/cli.h"
 #include "vsss/app/input.h"
 #include "vsss/app/output_dir.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/scenario.h"
 #include "vsss/app/scenario_report.h"
 #include "vsss/app/scenario_runner.h"
@@ -25,11 +26,15 @@ int runScenarioCommand(int argc, char** argv) {
         "report", "Write a failure report per failed scenario under DIR",
         cxxopts::value<std::string>())("junit", "Write JUnit XML to FILE",
                                        cxxopts::value<std::string>())(
-        "seed", "Run with this match seed instead of each file's", cxxopts::value<std::string>());
+        "seed", "Run with this match seed instead of each file's", cxxopts::value<std::string>())(
+        "physics", "Physics instead of each file's: a profile (firasim, real-robot) or a YAML file",
+        cxxopts::value<std::string>());
     options.parse_positional({"files"});
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("files")) throw UsageError("no scenario file given");
+    std::optional<sim::SimConfig> physics;
+    if (args.count("physics")) physics = loadPhysics(args["physics"].as<std::string>());
 
     std::optional<std::uint64_t> seed;
     if (args.count("seed")) seed = flagSeed(args, "seed");
@@ -41,6 +46,7 @@ int runScenarioCommand(int argc, char** argv) {
       try {
         Scenario s = loadScenario(file);
         if (seed) s.seed = *seed;
+        if (physics) s.physics = *physics;
         o.name = s.name;
         const ScenarioResult r = runScenario(s);
         o.passed = r.passed;

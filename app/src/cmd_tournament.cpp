@@ -17,6 +17,7 @@
 #include "vsss/app/cli.h"
 #include "vsss/app/input.h"
 #include "vsss/app/output_dir.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/app/stats.h"
 #include "vsss/app/tournament.h"
@@ -310,7 +311,8 @@ int runTournament(int argc, char** argv) {
         "vision-noise", "Gaussian vision noise on positions, m, in [0, 0.1]",
         cxxopts::value<std::string>()->default_value("0.002"))(
         "heading-noise", "Gaussian vision noise on headings, rad, in [0, pi]",
-        cxxopts::value<std::string>()->default_value("0.01"));
+        cxxopts::value<std::string>()->default_value("0.01"))(
+        "physics", kPhysicsHelp, cxxopts::value<std::string>()->default_value("firasim"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     for (const char* required : {"blue", "yellow", "out"}) {
@@ -327,6 +329,7 @@ int runTournament(int argc, char** argv) {
     base.duration = flagNumber(args, "duration", limits::kGameSeconds);
     base.vision_noise = flagNumber(args, "vision-noise", limits::kVisionNoise);
     base.heading_noise = flagNumber(args, "heading-noise", limits::kHeadingNoise);
+    base.physics = args["physics"].as<std::string>();
     // Every pairing of a --blue spec with a --yellow spec, except a spec against itself.
     std::vector<TournamentSettings> pairings;
     for (const auto& a : firsts) {

@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "vsss/app/cli.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
+#include "vsss/sim/physics_profiles.h"
 
 namespace vsss::app {
 
@@ -131,6 +133,7 @@ void validate(TournamentSettings& s) {
   if (!(s.duration > 0.0)) throw UsageError("--duration must be > 0");
   if (!(s.vision_noise >= 0.0)) throw UsageError("--vision-noise must be >= 0");
   if (!(s.heading_noise >= 0.0)) throw UsageError("--heading-noise must be >= 0");
+  loadPhysics(s.physics);  // throws PhysicsError naming the profile or file:line
 }
 
 Shard parseShard(const std::string& text) {
@@ -186,6 +189,7 @@ sim::MatchConfig matchConfig(const TournamentSettings& s, const GamePlan& plan) 
   c.referee.half_duration = s.duration / 2.0;
   c.vision.position_sd = s.vision_noise;
   c.vision.heading_sd = s.heading_noise;
+  c.sim = loadPhysics(s.physics);
   return c;
 }
 
@@ -199,7 +203,8 @@ GameRecord playGame(const TournamentSettings& s, const GamePlan& plan) {
   const PolicyInfo& yellow = first_blue ? s.second_info : s.first_info;
   g.tree = {blue.tree, yellow.tree};
   g.tree_hash = {blue.tree_hash, yellow.tree_hash};
-  sim::Match match(matchConfig(s, plan), makePolicy(g.blue), makePolicy(g.yellow));
+  const sim::MatchConfig config = matchConfig(s, plan);
+  sim::Match match(config, makePolicy(g.blue), makePolicy(g.yellow));
   const sim::MatchResult r = match.run();
   g.score = r.score;
   g.goals = r.goals;
@@ -210,6 +215,7 @@ GameRecord playGame(const TournamentSettings& s, const GamePlan& plan) {
   g.finished = r.finished;
   g.final_hash = r.final_hash;
   g.stats = r.statistics;
+  g.physics = sim::describePhysics(config.sim);
   return g;
 }
 
@@ -286,6 +292,7 @@ std::string gameToJson(const GameRecord& g) {
       {"finished", g.finished},
       {"hash", hex64(g.final_hash)},
       {"stats", statsJson(g.stats)},
+      {"physics", g.physics},
   };
   Json out = j;
   Json trees = Json::object();
@@ -336,6 +343,7 @@ GameRecord gameFromJson(const std::string& line) {
         g.tree_hash[c] = tree.at("hash").get<std::string>();
       }
     }
+    g.physics = j.value("physics", std::string());
     if (j.at("difference").get<int>() != g.difference()) {
       throw std::invalid_argument("'difference' disagrees with the score");
     }

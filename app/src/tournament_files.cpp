@@ -53,7 +53,8 @@ Json settingsJson(const TournamentSettings& s) {
           {"vision_noise", s.vision_noise},
           {"heading_noise", s.heading_noise},
           {"first_policy", infoJson(s.first_info)},
-          {"second_policy", infoJson(s.second_info)}};
+          {"second_policy", infoJson(s.second_info)},
+          {"physics", s.physics}};
 }
 
 // Strict fields: nlohmann's get<int>() narrows 4294967300 to 4 and 4.7 to 4; these do not.
@@ -107,6 +108,7 @@ TournamentSettings settingsFrom(const Json& j) {
   s.heading_noise = numberAt(j, "heading_noise", limits::kHeadingNoise);
   if (j.contains("first_policy")) s.first_info = infoFrom(j.at("first_policy"));
   if (j.contains("second_policy")) s.second_info = infoFrom(j.at("second_policy"));
+  s.physics = j.value("physics", std::string("firasim"));
   return s;
 }
 

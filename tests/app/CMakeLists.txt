@@ -12,6 +12,7 @@ vsss_test(test_app LABEL app
     test_cmd_pairings.cpp
     test_policies.cpp
     test_match_statistics.cpp
+    test_calibrate.cpp
     ${PROJECT_SOURCE_DIR}/app/src/cmd_tournament.cpp
     ${PROJECT_SOURCE_DIR}/app/src/cmd_merge.cpp
   LIBS vsss_app nlohmann_json::nlohmann_json yaml-cpp)

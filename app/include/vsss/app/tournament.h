@@ -31,6 +31,8 @@ struct TournamentSettings {
   // What the two specs stood for (tree files and their hashes); filled by validate().
   PolicyInfo first_info;
   PolicyInfo second_info;
+  // --physics: a profile name or a YAML file.
+  std::string physics = "firasim";
   bool operator==(const TournamentSettings&) const = default;
 };
 
@@ -91,6 +93,7 @@ struct GameRecord {
   bool finished = false;
   std::uint64_t final_hash = 0;
   sim::MatchStatistics stats;  // by colour
+  std::string physics;         // the profile and its hash (sim::describePhysics)
 
   int firstGoals() const { return score.of(plan.first_colour); }
   int secondGoals() const { return score.of(sim::other(plan.first_colour)); }
