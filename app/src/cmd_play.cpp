@@ -6,6 +6,8 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/net/client.h"
 
@@ -30,8 +32,11 @@ int runPlay(int argc, char** argv) {
         "the first half), left (-x) or right (+x)",
         cxxopts::value<std::string>()->default_value("auto"))(
         "idle-exit", "Leave after this many s without a datagram (0: never)",
-        cxxopts::value<double>()->default_value("0"))("multicast", "Allow multicast groups")(
-        "other-hosts", "Allow addresses outside 127.0.0.0/8");
+        cxxopts::value<std::string>()->default_value("0"))("multicast", "Allow multicast groups")(
+        "other-hosts", "Allow addresses outside 127.0.0.0/8")(
+        "physics",
+        "The served world's physics, for the team's robot model: " + std::string(kPhysicsHelp),
+        cxxopts::value<std::string>()->default_value("firasim"));
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
     if (!args.count("team") || !args.count("policy")) {
@@ -51,8 +56,8 @@ int runPlay(int argc, char** argv) {
     } else {
       throw UsageError("--side is auto, left or right");
     }
-    play.idle_exit = args["idle-exit"].as<double>();
-    if (play.idle_exit < 0) throw UsageError("--idle-exit must be >= 0");
+    play.idle_exit = flagNumber(args, "idle-exit", {0.0, 86400.0, "s"});
+    play.robot = loadPhysics(args["physics"].as<std::string>()).robot;
     play.reach.multicast = args.count("multicast") > 0;
     play.reach.other_hosts = args.count("other-hosts") > 0;
     play.vision = net::parseEndpoint(args["vision"].as<std::string>(), "--vision");

@@ -6,7 +6,9 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
 #include "vsss/app/match_report.h"
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/net/server.h"
 #include "vsss/sim/match.h"
@@ -49,16 +51,18 @@ int runServe(int argc, char** argv) {
     options.add_options()("blue", "Blue team: a policy name or 'remote'",
                           cxxopts::value<std::string>())(
         "yellow", "Yellow team: a policy name or 'remote'", cxxopts::value<std::string>())(
-        "seed", "Match seed", cxxopts::value<std::uint64_t>()->default_value("1"))(
-        "duration", "Seconds of play in the game (two halves), > 0",
-        cxxopts::value<double>()->default_value("600"))(
+        "seed", "Match seed", cxxopts::value<std::string>()->default_value("1"))(
+        "duration", "Seconds of play in the game (two halves), in (0, 1200]",
+        cxxopts::value<std::string>()->default_value("600"))(
         "overtime", "Play two overtime halves when level")("record", "Save the recording to FILE",
                                                            cxxopts::value<std::string>())(
-        "vision-noise", "Gaussian vision noise on positions, m (>= 0)",
-        cxxopts::value<double>()->default_value("0.002"))(
-        "heading-noise", "Gaussian vision noise on headings, rad (>= 0)",
-        cxxopts::value<double>()->default_value("0.01"))(
-        "latency", "Vision latency in ticks (>= 0)", cxxopts::value<int>()->default_value("0"))(
+        "vision-noise", "Gaussian vision noise on positions, m, in [0, 0.1]",
+        cxxopts::value<std::string>()->default_value("0.002"))(
+        "heading-noise", "Gaussian vision noise on headings, rad, in [0, pi]",
+        cxxopts::value<std::string>()->default_value("0.01"))(
+        "latency", "Vision latency in ticks, 0..60",
+        cxxopts::value<std::string>()->default_value("0"))(
+        "physics", kPhysicsHelp, cxxopts::value<std::string>()->default_value("firasim"))(
         "referee", "automatic, or none (GAME_ON throughout; replacements allowed)",
         cxxopts::value<std::string>()->default_value("automatic"))(
         "lockstep", "After each frame wait for every remote team's commands (the default)")(
@@ -94,11 +98,7 @@ int runServe(int argc, char** argv) {
     }
     const std::string blue = args["blue"].as<std::string>();
     const std::string yellow = args["yellow"].as<std::string>();
-    const double duration = args["duration"].as<double>();
-    if (!(duration > 0.0)) throw UsageError("--duration must be > 0");
-    if (args["vision-noise"].as<double>() < 0) throw UsageError("--vision-noise must be >= 0");
-    if (args["heading-noise"].as<double>() < 0) throw UsageError("--heading-noise must be >= 0");
-    if (args["latency"].as<int>() < 0) throw UsageError("--latency must be >= 0");
+    const double duration = flagNumber(args, "duration", limits::kGameSeconds);
     const std::string referee = args["referee"].as<std::string>();
     if (referee != "automatic" && referee != "none") {
       throw UsageError("--referee is automatic or none");
@@ -137,14 +137,16 @@ int runServe(int argc, char** argv) {
     net.replacement_free = referee == "none";
 
     sim::MatchConfig config;
-    config.seed = args["seed"].as<std::uint64_t>();
+    config.seed = flagSeed(args, "seed");
     config.referee.half_duration = duration / 2;
     config.referee.overtime = args.count("overtime") > 0;
     config.referee.automatic = referee == "automatic";
     config.begin_with_kickoff = referee == "automatic";
-    config.vision.position_sd = args["vision-noise"].as<double>();
-    config.vision.heading_sd = args["heading-noise"].as<double>();
-    config.vision.latency_ticks = args["latency"].as<int>();
+    config.vision.position_sd = flagNumber(args, "vision-noise", limits::kVisionNoise);
+    config.vision.heading_sd = flagNumber(args, "heading-noise", limits::kHeadingNoise);
+    config.vision.latency_ticks =
+        static_cast<int>(flagWhole(args, "latency", 0, limits::kMaxLatencyTicks, "ticks"));
+    config.sim = loadPhysics(args["physics"].as<std::string>());
     config.record = args.count("record") > 0;
     config.description = "vsss serve --blue " + blue + " --yellow " + yellow + " --seed " +
                          std::to_string(config.seed);
