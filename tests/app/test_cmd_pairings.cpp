@@ -108,7 +108,7 @@ TEST_CASE("the summary has the power analysis and the game statistics") {
   CHECK(slurp(fs::path(out) / "report.md").find("Shots on target") != std::string::npos);
 }
 
-TEST_CASE("--games auto plays the games the effect needs") {
+TEST_CASE("games auto plays the games the effect needs") {
   // With --sd: planned up front, 10 games for 1 goal at sd 1.
   const std::string planned = outDir("auto-sd");
   REQUIRE(tournament({"--blue", "bt", "--yellow", "fsm", "--games", "auto", "--effect", "1", "--sd",
