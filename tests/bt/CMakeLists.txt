@@ -49,6 +49,13 @@ if(TARGET vsss)
               bt run ${data}/cli/sequence.xml --ticks 1 --mock Nope=S)
   bt_cli_test("run exits 2 without --ticks" 2 - bt run ${data}/cli/sequence.xml)
   bt_cli_test("help exits 0" 0 - bt run --help)
+  bt_cli_test("model --coach prints the coach's TreeNodesModel" 0 - bt model --coach)
+  bt_cli_test("run exits 2 on an unknown --tick-mode" 2 -
+              bt run ${data}/cli/sequence.xml --ticks 1 --tick-mode twice)
+  bt_cli_test("Repeat num_cycles 2147483647 ticks in bounded time" 0 -
+              bt run ${data}/cli/repeat_huge.xml --ticks 3)
+  bt_cli_test("tickOnce stops a Repeat that never ends, exit 2" 2 -
+              bt run ${data}/cli/repeat_huge.xml --ticks 1 --tick-mode once)
 endif()
 
 # coach.xml's <TreeNodesModel> against the coach's registered nodes (needs the team library).

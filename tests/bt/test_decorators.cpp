@@ -54,7 +54,8 @@ TEST_CASE("Repeat does not yield after a child that was RUNNING: it ticks it aga
   CHECK(mock(tree, "A").ticks() == 3);
 }
 
-TEST_CASE("Repeat with num_cycles -1 yields after each immediate success, not after a running one") {
+TEST_CASE(
+    "Repeat with num_cycles -1 yields after each immediate success, not after a running one") {
   Factory f = withMocks({{"A", "S"}, {"B", "R,S"}});
   Factory g = f;
   Tree tree = f.createTreeFromText(wrap("<Repeat num_cycles=\"-1\"><A/></Repeat>"));
@@ -100,7 +101,8 @@ TEST_CASE("RetryUntilSuccessful retries a failing child up to num_attempts times
   CHECK(mock(ko, "B").ticks() == 3);
 }
 
-TEST_CASE("RetryUntilSuccessful with -1 retries a child that failed after RUNNING in the same tick") {
+TEST_CASE(
+    "RetryUntilSuccessful with -1 retries a child that failed after RUNNING in the same tick") {
   Factory f = withMocks({{"A", "R,F,S"}});
   Tree tree = f.createTreeFromText(
       wrap("<RetryUntilSuccessful num_attempts=\"-1\"><A/></RetryUntilSuccessful>"));

@@ -115,7 +115,8 @@ TEST_CASE("A simple condition goes straight to its result") {
 TEST_CASE("ParallelAll waits for every child and fails at max_failures failures") {
   Factory f = withMocks({{"A", "R,S"}, {"B", "F"}, {"C", "R,R,S"}});
   const auto xml = [](const char* max) {
-    return wrap(std::string("<ParallelAll max_failures=\"") + max + "\"><A/><B/><C/></ParallelAll>");
+    return wrap(std::string("<ParallelAll max_failures=\"") + max +
+                "\"><A/><B/><C/></ParallelAll>");
   };
   Factory f2 = f;
   Factory f4 = f;
@@ -147,15 +148,15 @@ TEST_CASE("TryCatch runs the catch child after a failure and fails whatever it r
 
 TEST_CASE("TryCatch with catch_on_halt ticks the catch child when halted in the try block") {
   Factory f = withMocks({{"Go", "S,F"}, {"Work", "R"}, {"Catch", "S"}});
-  Tree tree = f.createTreeFromText(wrap(
-      "<ReactiveSequence><Go/><TryCatch catch_on_halt=\"true\"><Work/><Catch/></TryCatch>"
-      "</ReactiveSequence>"));
+  Tree tree = f.createTreeFromText(
+      wrap("<ReactiveSequence><Go/><TryCatch catch_on_halt=\"true\"><Work/><Catch/></TryCatch>"
+           "</ReactiveSequence>"));
   CHECK(tree.tick() == Status::Running);
   CHECK(tree.tick() == Status::Failure);  // Go fails: the TryCatch is halted
   CHECK(mock(tree, "Catch").ticks() == 1);
   Factory g = withMocks({{"Go", "S,F"}, {"Work", "R"}, {"Catch", "S"}});
-  Tree plain = g.createTreeFromText(wrap(
-      "<ReactiveSequence><Go/><TryCatch><Work/><Catch/></TryCatch></ReactiveSequence>"));
+  Tree plain = g.createTreeFromText(
+      wrap("<ReactiveSequence><Go/><TryCatch><Work/><Catch/></TryCatch></ReactiveSequence>"));
   plain.tick();
   plain.tick();
   CHECK(mock(plain, "Catch").ticks() == 0);

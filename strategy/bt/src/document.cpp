@@ -34,8 +34,9 @@ std::shared_ptr<const NodeManifest> readModel(const XmlElement& e, NodeKind kind
   const std::string* id = e.attribute("ID");
   if (id == nullptr || id->empty()) fail(e, "<" + e.tag + "> in <TreeNodesModel> needs an ID");
   if (kind != NodeKind::SubTree && (*id == "SubTree" || *id == "BehaviorTree" || *id == "root")) {
-    fail(e, "<" + e.tag + " ID=\"" + *id + "\"> in <TreeNodesModel>: the ID is reserved by the "
-            "XML format");
+    fail(e, "<" + e.tag + " ID=\"" + *id +
+                "\"> in <TreeNodesModel>: the ID is reserved by the "
+                "XML format");
   }
   auto m = std::make_shared<NodeManifest>();
   m->id = *id;

@@ -58,9 +58,10 @@ class SetBlackboard : public ActionNode {
 
  private:
   [[noreturn]] void refuseLiteral() const {
-    const std::string why = target_->type() == Type::Enum
-                                ? "holds an enum (" + typeName(Type::Enum, target_->enumInfo()) + ")"
-                                : "was created by a script";
+    const std::string why =
+        target_->type() == Type::Enum
+            ? "holds an enum (" + typeName(Type::Enum, target_->enumInfo()) + ")"
+            : "was created by a script";
     fail("port 'value': cannot write the literal '" + literal_ + "' into blackboard entry '" +
          target_->key() + "', which " + why +
          ": BehaviorTree.CPP cannot convert text into it; use <Script code=\"" + target_->key() +

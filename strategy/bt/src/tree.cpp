@@ -50,9 +50,9 @@ Status Tree::tick(double dt_ms, TickMode mode) {
   std::uint64_t root_ticks = 0;
   auto tickRoot = [&] {
     if (++root_ticks > kMaxRootTicksPerCall) {
-      throw TreeError("tick (" + std::string(toString(mode)) + "): the root is still RUNNING after " +
-                      std::to_string(kMaxRootTicksPerCall) +
-                      " root ticks in one call (a Repeat or RetryUntilSuccessful with -1 whose "
+      throw TreeError("tick (" + std::string(toString(mode)) +
+                      "): the root is still RUNNING after " + std::to_string(kMaxRootTicksPerCall) +
+                      " root ticks in one call (a Repeat or RetryUntilSuccessful whose "
                       "child completes at once?)");
     }
     return r.executeTick();
