@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "vsss/app/physics.h"
+
+#include "vsss/app/input.h"
 #include "vsss/sim/physics_profiles.h"
 
 namespace vsss::app {
@@ -100,13 +102,7 @@ class PhysicsReader {
 
 sim::SimConfig parsePhysics(const std::string& yaml_text, const std::string& file) {
   const PhysicsReader r(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw PhysicsError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                       std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = loadYamlDocument(yaml_text, file);  // one document, no duplicate keys
   if (!root.IsMap()) r.fail(root, "a physics file must be a mapping of SimConfig fields");
   sim::SimConfig c = sim::firasimProfile();
   if (const YAML::Node base = root["base"]) {
@@ -138,11 +134,7 @@ sim::SimConfig loadPhysics(const std::string& spec, const std::string& dir) {
   }
   std::filesystem::path path(spec);
   if (!dir.empty() && path.is_relative()) path = std::filesystem::path(dir) / path;
-  std::ifstream in(path);
-  if (!in) throw PhysicsError(path.string() + ": cannot read the physics file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parsePhysics(text.str(), path.string());
+  return parsePhysics(readInputFile(path.string(), kMaxPhysicsBytes), path.string());
 }
 
 std::string physicsOverlay(const sim::SimConfig& c, const sim::SimConfig& base) {

@@ -58,6 +58,7 @@ inline constexpr NumberRange kRecordingTime{0.0, 86400.0, "s"};  // --from/--to 
 
 // Size caps of the input formats, bytes.
 inline constexpr std::uintmax_t kMaxScenarioBytes = 1u << 20;     // 1 MiB; shipped ones < 4 KiB
+inline constexpr std::uintmax_t kMaxPhysicsBytes = 64u << 10;     // 64 KiB; a full profile ~ 2 KiB
 inline constexpr std::uintmax_t kMaxTreeBytes = 4u << 20;         // 4 MiB; the coach tree ~ 10 KiB
 inline constexpr std::uintmax_t kMaxManifestBytes = 64u << 10;    // 64 KiB; one is < 1 KiB
 inline constexpr std::uintmax_t kMaxGamesBytes = 256u << 20;      // 256 MiB; ~1.5 KiB per game
