@@ -38,7 +38,8 @@ TEST_CASE("SetBlackboard refuses a literal into an enum entry, as BehaviorTree.C
                                      Catch::Contains("holds an enum (TeamState)") &&
                                      Catch::Contains("team_state := defending"));
   // The portable form: a Script.
-  Tree script = f.createTreeFromText(wrap("<Script code=\"team_state := defending\"/>"), "c.xml");
+  Factory g = coachFactory();
+  Tree script = g.createTreeFromText(wrap("<Script code=\"team_state := defending\"/>"), "c.xml");
   script.blackboard().set("team_state", TeamState::attacking);
   CHECK(script.tick() == Status::Success);
   CHECK(script.blackboard().get<TeamState>("team_state") == TeamState::defending);
