@@ -78,7 +78,7 @@
           </Sequence>
           <Sequence name="ToDefense">
             <SwapToDefenseRoles/>
-            <SetBlackboard output_key="team_state" value="defending"/>
+            <Script code="team_state := defending"/>
           </Sequence>
         </Fallback>
       </Sequence>
@@ -89,7 +89,7 @@
         </Sequence>
         <Sequence name="ToAttack">
           <SwapToAttackRoles/>
-          <SetBlackboard output_key="team_state" value="attacking"/>
+          <Script code="team_state := attacking"/>
         </Sequence>
       </Fallback>
     </Fallback>
@@ -102,14 +102,14 @@
         <ScriptCondition code="use_two_strikers_mode == true"/>
         <Sequence>
           <ChangeFromTwoStrikersToOneStriker/>
-          <SetBlackboard output_key="use_two_strikers_mode" value="false"/>
+          <Script code="use_two_strikers_mode := false"/>
         </Sequence>
       </Sequence>
       <Sequence name="PenaltyMode">
         <ScriptCondition code="use_penalty_mode == true"/>
         <Sequence>
           <ChangePenaltyKickerToStriker/>
-          <SetBlackboard output_key="use_penalty_mode" value="false"/>
+          <Script code="use_penalty_mode := false"/>
         </Sequence>
       </Sequence>
       <SwapStrikerAndAssistant/>
@@ -124,7 +124,7 @@
         <ScriptCondition code="use_penalty_mode == true"/>
         <Sequence>
           <ChangePenaltyDefenderToGoalkeeper/>
-          <SetBlackboard output_key="use_penalty_mode" value="false"/>
+          <Script code="use_penalty_mode := false"/>
         </Sequence>
       </Sequence>
       <SwapFullbackAndWingback/>

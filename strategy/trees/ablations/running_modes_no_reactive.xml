@@ -79,7 +79,7 @@
           </Sequence>
           <Sequence name="ToDefense">
             <SwapToDefenseRoles/>
-            <SetBlackboard output_key="team_state" value="defending"/>
+            <Script code="team_state := defending"/>
           </Sequence>
         </Fallback>
       </Sequence>
@@ -90,7 +90,7 @@
         </Sequence>
         <Sequence name="ToAttack">
           <SwapToAttackRoles/>
-          <SetBlackboard output_key="team_state" value="attacking"/>
+          <Script code="team_state := attacking"/>
         </Sequence>
       </Fallback>
     </Fallback>
@@ -105,7 +105,7 @@
           <RetryUntilSuccessful num_attempts="-1">
             <ChangeFromTwoStrikersToOneStriker/>
           </RetryUntilSuccessful>
-          <SetBlackboard output_key="use_two_strikers_mode" value="false"/>
+          <Script code="use_two_strikers_mode := false"/>
         </Sequence>
       </Sequence>
       <Sequence name="PenaltyMode">
@@ -114,7 +114,7 @@
           <RetryUntilSuccessful num_attempts="-1">
             <ChangePenaltyKickerToStriker/>
           </RetryUntilSuccessful>
-          <SetBlackboard output_key="use_penalty_mode" value="false"/>
+          <Script code="use_penalty_mode := false"/>
         </Sequence>
       </Sequence>
       <SwapStrikerAndAssistant/>
@@ -131,7 +131,7 @@
           <RetryUntilSuccessful num_attempts="-1">
             <ChangePenaltyDefenderToGoalkeeper/>
           </RetryUntilSuccessful>
-          <SetBlackboard output_key="use_penalty_mode" value="false"/>
+          <Script code="use_penalty_mode := false"/>
         </Sequence>
       </Sequence>
       <SwapFullbackAndWingback/>
