@@ -1,6 +1,7 @@
 // The input contract's shared helpers (docs/INPUT.md).
 #include "vsss/app/input.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
@@ -202,21 +204,53 @@ void refuseDuplicates(const YAML::Node& n, const std::string& file, std::size_t&
 
 }  // namespace
 
+namespace {
+
+// Counts documents and notes where the second starts; builds nothing.
+struct DocumentCounter : YAML::EventHandler {
+  int documents = 0;
+  YAML::Mark second;
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (++documents == 2) second = m;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
 YAML::Node loadYamlDocument(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    // A second document? At most two parser steps: yaml-cpp's LoadAll loops for ever on some
+    // malformed input (the fuzzer's ",\t"), adding empty documents.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    parser.HandleNextDocument(counter);
+    if (parser.HandleNextDocument(counter) && counter.documents >= 2) {
+      yamlFail(file, counter.second,
+               "a second YAML document ('---'): a file holds exactly one document");
+    }
   } catch (const YAML::Exception& e) {
     yamlFail(file, e.mark, e.msg);
   }
-  if (docs.empty()) throw std::invalid_argument(file + ":1:1: empty (no YAML document)");
-  if (docs.size() > 1) {
-    yamlFail(file, docs[1].Mark(),
-             "a second YAML document ('---'): a file holds exactly one document");
+  if (!root.IsDefined() || root.IsNull()) {
+    throw std::invalid_argument(file + ":1:1: empty (no YAML document)");
   }
   std::size_t visits = 0;
-  refuseDuplicates(docs.front(), file, visits);
-  return docs.front();
+  refuseDuplicates(root, file, visits);
+  return root;
 }
 
 }  // namespace vsss::app

@@ -37,6 +37,8 @@ input_test("a heading of 1e300 degrees is refused" 2 "a heading must be in [-720
            scenario ${bad}/heading_absurd.yaml)
 input_test("duplicate YAML keys are refused" 2 "duplicate key 'time_limit'"
            scenario ${bad}/duplicate_key.yaml)
+input_test("the fuzzer's hang (',' tab) is refused at once" 2 "fuzz_hang_comma_tab.yaml:1:1"
+           scenario ${bad}/fuzz_hang_comma_tab.yaml)
 input_test("extra YAML documents are refused" 2 "a second YAML document"
            scenario ${bad}/two_documents.yaml)
 input_test("sim --seconds 1e12 (days)" 2

@@ -70,8 +70,10 @@ TEST_CASE("a YAML file is one document without duplicate keys") {
                     "f.yaml:2:11: duplicate key 'c'");
   CHECK_THROWS_WITH(loadYamlDocument("a: 1\na: 2\n", "f.yaml"), "f.yaml:2:1: duplicate key 'a'");
   CHECK_THROWS_WITH(loadYamlDocument("a: 1\n---\na: 2\n", "f.yaml"),
-                    "f.yaml:3:1: a second YAML document ('---'): a file holds exactly one document");
+                    "f.yaml:2:1: a second YAML document ('---'): a file holds exactly one document");
   CHECK_THROWS_WITH(loadYamlDocument("a: [1\n", "f.yaml"), Catch::StartsWith("f.yaml:2:1: "));
+  // yaml-cpp's LoadAll never returned on this one (found by fuzz_scenario_yaml).
+  CHECK_THROWS_AS(loadYamlDocument(",\t", "f.yaml"), std::invalid_argument);
 }
 
 TEST_CASE("an output directory refuses another run's files unless forced, and stages its own") {

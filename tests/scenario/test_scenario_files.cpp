@@ -62,7 +62,7 @@ TEST_CASE("malformed scenario files are refused with the file, line, column and 
       {"heading_absurd.yaml", ":7:20: a heading must be in [-720, 720] degrees"},
       {"duplicate_key.yaml", ":6:1: duplicate key 'time_limit'"},
       {"two_documents.yaml",
-       ":10:1: a second YAML document ('---'): a file holds exactly one document"},
+       ":9:1: a second YAML document ('---'): a file holds exactly one document"},
       {"hex_number.yaml", ":2:13: time_limit (s) must be a number, not '0x10'"},
       {"infinite_number.yaml", ":7:16: position_sd must be a number, not '.inf'"},
       {"noise_absurd.yaml", ":7:16: position_sd must be in [0, 0.1] m"},
