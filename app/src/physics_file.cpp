@@ -55,6 +55,7 @@ class PhysicsReader {
         fields(value, path, c);
         continue;
       }
+      if (hasGroup(path)) fail(value, "'" + path + "' must be a mapping of its fields");
       const sim::ConfigField* f = sim::findConfigField(path);
       if (!f) fail(kv.first, "unknown key '" + path + "'" + known(prefix));
       const double v = number(value, path);
@@ -122,9 +123,6 @@ sim::SimConfig parsePhysics(const std::string& yaml_text, const std::string& fil
     c.profile = std::filesystem::path(file).filename().string();
   }
   r.fields(root, "", c);
-  if (c.robot.wheel_track > c.robot.size) {
-    r.fail(root, "robot.wheel_track must not exceed robot.size");
-  }
   return c;
 }
 

@@ -120,7 +120,7 @@ TEST_CASE("a physics file is strict: unknown keys, wrong types and ranges name f
         }).starts_with("p.yaml:1:7: unknown profile 'rsim'"));
   CHECK(errorOf([] {
           parsePhysics("ball: [1, 2]\n", "p.yaml");
-        }).starts_with("p.yaml:1:7: 'ball' must be a number"));
+        }).starts_with("p.yaml:1:7: 'ball' must be a mapping of its fields"));
   CHECK(errorOf([] { loadPhysics("fira"); }).starts_with("unknown physics profile 'fira'"));
   CHECK(errorOf([] { loadPhysics("missing.yaml"); }) ==
         "missing.yaml: cannot read the physics file");
@@ -136,10 +136,11 @@ TEST_CASE("the fit's printed overlay reads back as the same physics") {
 
 TEST_CASE("a scenario chooses its physics with `physics:`") {
   const std::string base =
-      "name: p\ntime_limit: 1\nteams: {blue: {policy: idle}, yellow: {policy: idle}}\n";
+      "name: p\ntime_limit: 1\nteams: {blue: {policy: idle}, yellow: {policy: idle}}\n"
+      "expect: {always: [{inside_field: true}]}\n";
   CHECK(parseScenario(base, "s.yaml").physics.profile == "firasim");
   CHECK(parseScenario(base + "physics: real-robot\n", "s.yaml").physics.profile == "real-robot");
   CHECK(errorOf([&] {
           parseScenario(base + "physics: moon\n", "s.yaml");
-        }).starts_with("s.yaml:4:10: physics: unknown physics profile 'moon'"));
+        }).starts_with("s.yaml:5:10: physics: unknown physics profile 'moon'"));
 }

@@ -17,7 +17,7 @@ struct RobotModel {
   double wheel_radius = 0.020;  // m (FIRASim), > 0
   // Between the wheels' contact points. FIRASim's wheel centres are 0.080 m apart; its turn rate
   // (26.6 rad/s at +-50 rad/s) implies 0.076 m (fit).
-  double wheel_track = 0.0760;  // m, (0, size]
+  double wheel_track = 0.0760;  // m, > 0 (FIRASim's wheels stand out of the cube)
   // The fastest wheel speed a team's controller commands (strategy scales its speeds to it).
   // FIRASim accepts any command; 50 rad/s (1.0 m/s at the rim) is the command of the traces.
   double max_wheel_speed = 50.0;  // rad/s, > 0
