@@ -10,6 +10,7 @@
 #include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/sim/match.h"
+#include "vsss/sim/physics_profiles.h"
 
 namespace vsss::app {
 
@@ -61,6 +62,7 @@ int runMatch(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     printMatchSummary(std::cout, result, blue, yellow);
+    std::cout << "physics: " << sim::describePhysics(config.sim) << "\n";
     std::printf("state hash: %016" PRIx64 "\nreal-time factor: %.0fx (%.2f s wall)\n",
                 result.final_hash, result.time / wall, wall);
     if (config.record) {
