@@ -79,7 +79,7 @@ TEST_CASE("the ball and robots are placed where the snapshot says, in their colo
   const Scene s = buildFrameScene(in, {}, {});
   const auto& ball = std::get<Circle>(s.find("ball")->shape);
   CHECK(ball.centre == in.snapshot.world.ball.position);
-  CHECK(ball.radius == Approx(0.02135));
+  CHECK(ball.radius == Approx(vsss::sim::BallModel{}.radius));  // the default physics
   CHECK(ball.colour == palette::kBall);
   const auto& robot = std::get<Fill>(s.find("robot yellow 1")->shape);
   REQUIRE(robot.points.size() == 4);
