@@ -13,6 +13,7 @@
 #include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/sim/match.h"
+#include "vsss/sim/physics_profiles.h"
 
 namespace vsss::app {
 
@@ -76,6 +77,7 @@ int runMatch(int argc, char** argv) {
                     info->tree.c_str(), info->tree_hash.c_str());
       }
     }
+    std::cout << "physics: " << sim::describePhysics(config.sim) << "\n";
     std::printf("state hash: %016" PRIx64 "\nreal-time factor: %.0fx (%.2f s wall)\n",
                 result.final_hash, result.time / wall, wall);
     if (config.record) {
