@@ -101,10 +101,23 @@ bool Behaviours::keeperSweeps(const Context& c) const {
 }
 
 Vec2 Behaviours::clearOfSweep(const Context& c, Vec2 p) const {
-  if (!keeperSweeps(c)) return p;
   const Vec2 ball = c.obs.ball.position;
   const Vec2 goal = c.field.goalCentre(sim::Side::Left);
-  const Vec2 out = (ball - goal) / std::max(1e-6, sim::distance(ball, goal));
+  Vec2 out = (ball - goal) / std::max(1e-6, sim::distance(ball, goal));
+  if (!keeperSweeps(c)) {
+    // Just swept: a slow ball rolling away from our area keeps its lane clear too (the heavy
+    // firasim robots push it only softly, and a robot waiting in front sends it back).
+    const Vec2 v = c.obs.ball.velocity;
+    const double speed = sim::norm(v);
+    if (speed > p_.sweep_roll_speed || sim::dot(v, out) < 0.03 ||
+        !inArea(c.field, sim::Side::Left, ball, p_.sweep_roll_margin)) {
+      return p;
+    }
+    for (const auto& r : c.obs.opponents) {
+      if (sim::distance(r.pose.position, ball) < p_.sweep_contest) return p;
+    }
+    out = v / speed;
+  }
   const Vec2 across{-out.y, out.x};
   const double ahead = sim::dot(p - ball, out), aside = sim::dot(p - ball, across);
   if (ahead < -0.05 || std::abs(aside) >= p_.sweep_lane) return p;
@@ -129,7 +142,17 @@ RobotAction Behaviours::goTo(const Context& c, Vec2 target, std::optional<double
       if (i != c.id) obstacles[n++] = {c.obs.own[i].pose.position, c.obs.own[i].velocity};
       obstacles[n++] = {c.obs.opponents[i].pose.position, c.obs.opponents[i].velocity};
     }
+    const double goal_heading = heading;
     heading = avoidObstacles(here, c.me.velocity, heading, obstacles, p_.univector);
+    // Never turn more than 90 degrees from the goal heading to avoid: go round the obstacle,
+    // on one side, instead of oscillating between the goal and away from it.
+    const double bend = sim::wrapAngle(heading - goal_heading);
+    double& side = pass_side_[c.id];
+    if (std::abs(bend) < sim::kPi / 3) side = 0.0;
+    if (std::abs(bend) > sim::kPi / 2) {
+      if (side == 0.0) side = bend > 0 ? 1.0 : -1.0;
+      heading = sim::wrapAngle(goal_heading + side * sim::kPi / 2);
+    }
   }
   if (!isKeeper(c.roles[c.id])) {
     heading = guardArea(c.field, sim::Side::Left, here, heading, p_.area_guard);
@@ -139,6 +162,15 @@ RobotAction Behaviours::goTo(const Context& c, Vec2 target, std::optional<double
       speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Right, here, heading, p_.brake));
     }
   }
+  Steer& steer = steer_[c.id];
+  const Vec2 wanted = sim::unitFromAngle(heading);
+  if (steer.time >= 0 && c.obs.time - steer.time < 0.1 && sim::norm(steer.direction) > 0) {
+    const double keep = std::exp(-(c.obs.time - steer.time) / p_.steer_smoothing);
+    const Vec2 mixed = steer.direction * keep + wanted * (1 - keep);
+    if (sim::norm(mixed) > 1e-3) heading = sim::angleOf(mixed);
+  }
+  steer.direction = sim::unitFromAngle(heading);
+  steer.time = c.obs.time;
   const double arrive = approach ? 1.0 : std::min(1.0, gap / p_.drive.arrive_radius);
   a.wheels = drive_[c.id].followHeading(c.me, heading, speed * arrive, c.robot);
   return a;
@@ -176,7 +208,12 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
     }
     if (sim::norm(ball.velocity) < 0.3) {
       const Vec2 out = away / std::max(1e-6, sim::norm(away));
-      const Vec2 goal_side = ball.position - out * 0.07;
+      // Within the robot's reach: beside a wall the goal side of the ball can be behind it.
+      const double reach_x = c.field.halfLength() - c.robot.size / 2 - 0.003;
+      const double reach_y = c.field.width / 2 - c.robot.size / 2 - 0.003;
+      const Vec2 behind = ball.position - out * 0.07;
+      const Vec2 goal_side{std::clamp(behind.x, -reach_x, reach_x),
+                           std::clamp(behind.y, -reach_y, reach_y)};
       // An attacker is on it: block from the goal side. Being near the ball also turns the
       // referee's stuck-ball call from a penalty against us into a goal kick for us.
       if (contested) return goTo(c, goal_side, std::nullopt, c.top_speed, false, false);

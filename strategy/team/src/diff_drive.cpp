@@ -23,9 +23,32 @@ sim::WheelCommand DiffDriveController::wheels(double v, double omega, const sim:
   return {left, right};
 }
 
+namespace {
+
+// The body's angular acceleration at full wheel torque, rad/s^2: both wheels push opposite ways
+// at motor_torque / wheel_radius each, against the cube's inertia m s^2 / 6 and the wheels'
+// own inertia seen at the body (FIRASim's 2.4 kg robot: about 150 rad/s^2).
+double turnAcceleration(const sim::RobotModel& m) {
+  const double arm = m.wheel_track / 2;
+  const double torque = 2 * (m.motor_torque / m.wheel_radius) * arm;
+  const double wheels = 2 * m.wheel_inertia * (arm / m.wheel_radius) * (arm / m.wheel_radius);
+  return torque / (m.mass * m.size * m.size / 6 + wheels);
+}
+
+// A turn rate the robot can still brake from within |error| rad, using half its turn
+// acceleration (the rest is margin for driving and for the floor).
+double brakeableTurn(double omega, double error, const sim::RobotModel& m) {
+  const double cap = std::sqrt(2 * turnAcceleration(m) * std::abs(error));
+  return std::clamp(omega, -cap, cap);
+}
+
+}  // namespace
+
 sim::WheelCommand DiffDriveController::followHeading(const sim::RobotState& r, double heading,
                                                      double speed, const sim::RobotModel& m) {
-  const double error_forward = wrapAngle(heading - r.pose.heading);
+  // A command acts command_latency later: steer from where the heading will be by then.
+  const double ahead = r.pose.heading + r.angular_velocity * m.command_latency;
+  const double error_forward = wrapAngle(heading - ahead);
   const double flip = kPi / 2 + gains_.reverse_hysteresis;
   if (forward_ && std::abs(error_forward) > flip) forward_ = false;
   if (!forward_ && std::abs(wrapAngle(error_forward - kPi)) > flip) forward_ = true;
@@ -34,17 +57,18 @@ sim::WheelCommand DiffDriveController::followHeading(const sim::RobotState& r, d
   // Slow down while turning: full speed within ~20 degrees, nothing beyond 90.
   const double v =
       std::clamp(speed, 0.0, top) * std::max(0.0, std::cos(error)) * (forward_ ? 1.0 : -1.0);
-  const double omega =
-      std::clamp(gains_.turn_gain * error, -gains_.max_turn_rate, gains_.max_turn_rate);
+  const double omega = brakeableTurn(
+      std::clamp(gains_.turn_gain * error, -gains_.max_turn_rate, gains_.max_turn_rate), error, m);
   return wheels(v, omega, m);
 }
 
 sim::WheelCommand DiffDriveController::face(const sim::RobotState& r, double heading,
                                             const sim::RobotModel& m) {
-  double error = wrapAngle(heading - r.pose.heading);
+  const double ahead = r.pose.heading + r.angular_velocity * m.command_latency;
+  double error = wrapAngle(heading - ahead);
   if (std::abs(error) > kPi / 2) error = wrapAngle(error - kPi);  // either end will do
-  const double omega =
-      std::clamp(gains_.turn_gain * error, -gains_.max_turn_rate, gains_.max_turn_rate);
+  const double omega = brakeableTurn(
+      std::clamp(gains_.turn_gain * error, -gains_.max_turn_rate, gains_.max_turn_rate), error, m);
   return wheels(0.0, omega, m);
 }
 

@@ -22,11 +22,13 @@ struct BehaviourParams {
   double keeper_ball_margin = 0.03;  // m around our area within which the ball is the keeper's
   // A slow ball this near our area, with no opponent within sweep_contest of it, is the
   // keeper's too: nobody else can get behind it without entering the area.
-  double keeper_sweep = 0.055;   // m outside our area: what the keeper reaches from inside it
-  double sweep_contest = 0.30;   // m
-  double sweep_lane = 0.15;      // m either side of the sweep's path kept clear by field robots
-  double area_clearance = 0.05;  // m kept between a field robot's target and an area edge
-  double area_guard = 0.14;      // m from an area edge where field robots stop heading in
+  double keeper_sweep = 0.055;      // m outside our area: what the keeper reaches from inside it
+  double sweep_contest = 0.30;      // m
+  double sweep_lane = 0.15;         // m either side of the sweep's path kept clear by field robots
+  double sweep_roll_speed = 0.6;    // m/s: a swept ball slower than this still has its lane kept
+  double sweep_roll_margin = 0.25;  // m outside our area within which it does
+  double area_clearance = 0.05;     // m kept between a field robot's target and an area edge
+  double area_guard = 0.14;         // m from an area edge where field robots stop heading in
   // Deceleration the behaviours plan stops with, m/s^2: well inside what the wheels can do
   // (about 6.5 m/s^2 in the legacy world; FIRASim's robots brake at about 7 m/s^2 though they
   // accelerate at only 1.25, ../shared/fidelity), to cover the motor's lag.
@@ -43,11 +45,12 @@ struct BehaviourParams {
   double approach_slowdown = 0.25;   // m from the ball where approach speed starts to fall
   double approach_min_speed = 0.35;  // fraction of top speed kept when closest
   // A robot pushing a ball that does not move (pinned against a robot or a wall) backs off.
-  double stall_time = 0.6;       // s of pushing without moving before backing off
-  double backoff_time = 0.35;    // s spent backing off
-  double detour_time = 1.5;      // s after that the push aims past the blocker
-  double detour_angle = 0.9;     // rad the push is turned away from the blocker
-  double ball_lookahead = 0.12;  // s the ball is led by when approaching it
+  double steer_smoothing = 0.05;  // s, time constant of goTo's heading filter
+  double stall_time = 0.6;        // s of pushing without moving before backing off
+  double backoff_time = 0.35;     // s spent backing off
+  double detour_time = 1.5;       // s after that the push aims past the blocker
+  double detour_angle = 0.9;      // rad the push is turned away from the blocker
+  double ball_lookahead = 0.12;   // s the ball is led by when approaching it
   // A robot with a corner on a wall that is told to turn may be wedged: the wall stops the turn,
   // and the controller does not drive until it has turned. It then drives along its own axis,
   // away from the wall, before turning again.
@@ -116,6 +119,17 @@ class Behaviours {
   BehaviourParams p_;
   std::array<DiffDriveController, sim::kRobotsPerTeam> drive_;
   std::array<Stall, sim::kRobotsPerTeam> stall_;
+  // The side (+1 counter-clockwise, -1 clockwise, 0 none) a robot passes an obstacle that lies
+  // right across its path: there the avoidance heading points back against the goal heading and
+  // its sign flips from tick to tick, so the side is chosen once and kept.
+  std::array<double, sim::kRobotsPerTeam> pass_side_{};
+  // goTo's heading, smoothed: near the ball and between robots the field's heading can jump
+  // from tick to tick, and a 2.4 kg robot that turns after each jump never drives.
+  struct Steer {
+    sim::Vec2 direction;  // unit vector, or zero when unset
+    double time = -1.0;   // s of the last update
+  };
+  std::array<Steer, sim::kRobotsPerTeam> steer_{};
   struct Wedge {
     double since = -1.0;       // s when the robot began turning without turning, or -1
     double free_until = -1.0;  // s
