@@ -211,16 +211,17 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
       // Within the robot's reach: beside a wall the goal side of the ball can be behind it.
       const double reach_x = c.field.halfLength() - c.robot.size / 2 - 0.003;
       const double reach_y = c.field.width / 2 - c.robot.size / 2 - 0.003;
-      const Vec2 behind = ball.position - out * 0.07;
-      const Vec2 goal_side{std::clamp(behind.x, -reach_x, reach_x),
-                           std::clamp(behind.y, -reach_y, reach_y)};
+      const auto reachable = [&](Vec2 p) {
+        return Vec2{std::clamp(p.x, -reach_x, reach_x), std::clamp(p.y, -reach_y, reach_y)};
+      };
+      const Vec2 goal_side = reachable(ball.position - out * 0.07);
       // An attacker is on it: block from the goal side. Being near the ball also turns the
       // referee's stuck-ball call from a penalty against us into a goal kick for us.
       if (contested) return goTo(c, goal_side, std::nullopt, c.top_speed, false, false);
       if (auto back = unstick(c, false)) return *back;
       // From the goal side of the ball, drive through it; from elsewhere, get there first.
       const bool ready = sim::dot(c.me.pose.position - ball.position, out) < -0.03;
-      Vec2 target = ready ? ball.position + out * 0.05 : goal_side;
+      Vec2 target = ready ? reachable(ball.position + out * 0.05) : goal_side;
       if (!c.field.inGoalArea(sim::Side::Left, ball.position)) {
         // For a ball outside the area (at its edge, or swept) the keeper's centre stays inside
         // it, reaching the ball from there. It brakes only to stop at the area's edge, so it
