@@ -164,8 +164,10 @@ RobotAction Behaviours::goTo(const Context& c, Vec2 target, std::optional<double
   }
   Steer& steer = steer_[c.id];
   const Vec2 wanted = sim::unitFromAngle(heading);
-  if (steer.time >= 0 && c.obs.time - steer.time < 0.1 && sim::norm(steer.direction) > 0) {
-    const double keep = std::exp(-(c.obs.time - steer.time) / p_.steer_smoothing);
+  const double smoothing = p_.steer_smoothing * c.robot.command_latency;  // s
+  if (smoothing > 0 && steer.time >= 0 && c.obs.time - steer.time < 0.1 &&
+      sim::norm(steer.direction) > 0) {
+    const double keep = std::exp(-(c.obs.time - steer.time) / smoothing);
     const Vec2 mixed = steer.direction * keep + wanted * (1 - keep);
     if (sim::norm(mixed) > 1e-3) heading = sim::angleOf(mixed);
   }

@@ -45,12 +45,15 @@ struct BehaviourParams {
   double approach_slowdown = 0.25;   // m from the ball where approach speed starts to fall
   double approach_min_speed = 0.35;  // fraction of top speed kept when closest
   // A robot pushing a ball that does not move (pinned against a robot or a wall) backs off.
-  double steer_smoothing = 0.05;  // s, time constant of goTo's heading filter
-  double stall_time = 0.6;        // s of pushing without moving before backing off
-  double backoff_time = 0.35;     // s spent backing off
-  double detour_time = 1.5;       // s after that the push aims past the blocker
-  double detour_angle = 0.9;      // rad the push is turned away from the blocker
-  double ball_lookahead = 0.12;   // s the ball is led by when approaching it
+  // Time constant of goTo's heading filter, in command latencies: a robot whose commands act
+  // late (FIRASim: 16 ms) cannot follow a heading that jumps faster than that; one without
+  // latency follows the field unfiltered.
+  double steer_smoothing = 4.0;
+  double stall_time = 0.6;       // s of pushing without moving before backing off
+  double backoff_time = 0.35;    // s spent backing off
+  double detour_time = 1.5;      // s after that the push aims past the blocker
+  double detour_angle = 0.9;     // rad the push is turned away from the blocker
+  double ball_lookahead = 0.12;  // s the ball is led by when approaching it
   // A robot with a corner on a wall that is told to turn may be wedged: the wall stops the turn,
   // and the controller does not drive until it has turned. It then drives along its own axis,
   // away from the wall, before turning again.
