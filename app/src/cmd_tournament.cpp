@@ -379,8 +379,8 @@ int runTournament(int argc, char** argv) {
                      pairings[k].first.c_str(), pairings[k].second.c_str());
       }
       if (!resumed[k].empty()) {
-        std::cerr << "vsss tournament: resuming " << path << ": " << resumed[k].size()
-                  << " games already played\n";
+        std::cerr << "vsss tournament: resuming " << path << ": " << resumed[k].size() << " of "
+                  << shardGames(pairings[k].games, shard).size() << " games already played\n";
       }
       const Played p = playPairing(pairings[k], count, shard, jobs, std::move(resumed[k]));
       OutputDir dir(path, "--out", {}, false);

@@ -3,6 +3,11 @@ description: >
   A shot banked off the side wall toward the near post: the BT Goalkeeper saves it but ends up
   turned, a corner against the end wall beside the post. It must free itself and save the second
   shot, at the far post, 3 s later (wedged, it never moves again).
+# The wedge was found, and is reproduced, in the real-robot world. In the firasim world the
+# keeper frees itself, but this second shot (1.2 m/s at the far post, 0.66 s away) is faster than
+# its 2.4 kg body covers the 0.27 m from the near post (0.67 s at 1.26 m/s^2 plus 16 ms latency),
+# so there the file would test the physics, not the unwedge.
+physics: real-robot
 seed: 5
 time_limit: 6
 referee: scripted

@@ -56,8 +56,8 @@ Match::Match(const MatchConfig& config, std::unique_ptr<TeamPolicy> blue,
   world_.setLeftTeam(config.first_left);
   world_.place(config.start ? *config.start : kickoffLineup(config.field, config.first_left));
   for (auto& p : policies_) p->keepNotes(record_);
-  recording_.info = {config.seed, config.sim.dt, policies_[0]->name(), policies_[1]->name(),
-                     config.description, describePhysics(config.sim)};
+  recording_.info = {config.seed,          config.sim.dt,      policies_[0]->name(),
+                     policies_[1]->name(), config.description, describePhysics(config.sim)};
   seen_.push_back(world_.state());
   apply(referee_.start(world_.state(), config.begin_with_kickoff));
   recordTick();
@@ -84,16 +84,17 @@ Observation Match::observe(Team team) {
   o.time = world_.state().time;
   o.dt = config_.sim.dt;
   o.ball = {frame.point(blur(s.ball.position)), frame.vector(s.ball.velocity)};
-  // Headings turn into the own frame and get their noise in one wrap.
-  const double turn = frame.turned() ? kPi : 0.0;
+  // Headings get their noise in the world frame, then turn into the own frame with
+  // TeamFrame::heading: the conversion a remote team (app/net) applies to the world headings it
+  // is sent, so that its observations are these, bit for bit.
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     for (Team t : {team, other(team)}) {
       RobotState r = s.robot(t, i);
       r.pose.position = frame.point(blur(r.pose.position));
       r.velocity = frame.vector(r.velocity);
-      double heading = r.pose.heading + turn;
-      if (noise.heading_sd != 0.0) heading += noise.heading_sd * rng.normal();
-      r.pose.heading = wrapNear(heading);
+      double heading = r.pose.heading;
+      if (noise.heading_sd != 0.0) heading = wrapNear(heading + noise.heading_sd * rng.normal());
+      r.pose.heading = frame.heading(heading);
       (t == team ? o.own : o.opponents)[i] = r;
     }
   }

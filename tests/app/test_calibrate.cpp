@@ -123,7 +123,7 @@ TEST_CASE("a physics file is strict: unknown keys, wrong types and ranges name f
         }).starts_with("p.yaml:1:7: 'ball' must be a mapping of its fields"));
   CHECK(errorOf([] { loadPhysics("fira"); }).starts_with("unknown physics profile 'fira'"));
   CHECK(errorOf([] { loadPhysics("missing.yaml"); }) ==
-        "missing.yaml: cannot read the physics file");
+        "missing.yaml: no such file");
 }
 
 TEST_CASE("the fit's printed overlay reads back as the same physics") {

@@ -226,7 +226,8 @@ SilentRun runSilentClient(std::optional<double> command_timeout, int answered, i
         const auto v = net::decodeVision(*d);
         if (!v || !v->tag || frames++ >= answered) continue;
         net::WirePacket p;
-        for (std::uint32_t i = 0; i < 3; ++i) p.commands.push_back({i, sim::Team::Blue, 30, 30});
+        // Spinning in place: the robots keep their command and never run into anything.
+        for (std::uint32_t i = 0; i < 3; ++i) p.commands.push_back({i, sim::Team::Blue, 30, -30});
         p.tag = net::CommandTag{v->tag->tick, false};
         out.sendTo(hub.commandsEndpoint(), net::encodePacket(p));
       }
@@ -253,7 +254,7 @@ SilentRun runSilentClient(std::optional<double> command_timeout, int answered, i
 
 TEST_CASE("serve: a silent team's last command stays in force, and --command-timeout stops it") {
   const SilentRun kept = runSilentClient(std::nullopt, 20, 90);
-  CHECK(kept.wheel_left > 25.0);  // 30 rad/s commanded 70 ticks ago, still driving
+  CHECK(kept.wheel_left > 25.0);  // 30 rad/s commanded 70 ticks ago, still spinning
   // Every silent frame waited in vain (a late answer under load may add one).
   CHECK(kept.counters.team[0].frame_timeouts >= 70);
   CHECK(kept.counters.team[0].stopped_ticks == 0);

@@ -35,7 +35,7 @@ TEST_CASE("malformed scenario files are refused with the file, line, column and 
       {"unknown_key.yaml",
        ":6:1: unknown key 'colour' in a scenario (known: name, description, seed, time_limit, "
        "teams, "
-       "sides, start, referee, vision, timeline, expect)"},
+       "sides, start, referee, vision, timeline, expect, physics)"},
       {"unknown_policy.yaml", ":5:20: unknown policy 'tikitaka' (bt, fsm, idle, chaser, scripted)"},
       {"unknown_role.yaml",
        ":8:43: unknown role 'Sweeper' (Goalkeeper, Striker, Assistant, Fullback, Wingback, "
@@ -120,7 +120,7 @@ TEST_CASE("a scenario runs with the seed given on the command line, and replays 
   const std::string frames = std::string(VSSS_BINARY_DIR) + "/test-seed-replay";
   const int replay = std::system((cd + vsss +
                                   " replay scenarios/bt/kickoff_for.yaml --seed 7 --from 0 --to "
-                                  "0.05 --out " +
+                                  "0.05 --force --out " +
                                   frames + " > /dev/null 2>&1")
                                      .c_str());
   CHECK(WEXITSTATUS(replay) == 0);

@@ -86,7 +86,7 @@ TEST_CASE("the ball bounces off a wall with restitution about 0.5") {
 
 TEST_CASE("a fast ball never tunnels through a wall or a robot") {
   SECTION("wall") {
-    World w = worldWithBall({0.0, 0.0}, {0.0, 12.0});  // 12 m/s, 20 cm per control tick
+    World w = worldWithBall({0.0, 0.0}, {0.0, 10.0});  // 10 m/s (the limit), 17 cm per tick
     for (int k = 0; k < 120; ++k) {
       w.step({});
       REQUIRE(w.field().contains(w.state().ball.position, 0.0));

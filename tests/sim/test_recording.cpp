@@ -123,7 +123,8 @@ TEST_CASE("loading refuses impossible numbers: NaN, infinities, bodies off the f
     std::ifstream in(path, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
-  const std::size_t count_at = 8 + 4 + 8 + 8 + (4 + 2) + (4 + 3) + (4 + 6);  // after the info
+  const std::size_t count_at = 8 + 4 + 8 + 8 + (4 + 2) + (4 + 3) + (4 + 6) +
+                               (4 + sample().info.physics.size());  // after the info
   REQUIRE(bytes[count_at] == 3);
   bytes[count_at + 3] = 0x01;  // 2^24 + 3 snapshots: gigabytes if believed
   {

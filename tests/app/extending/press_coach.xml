@@ -2,7 +2,10 @@
 <!-- The coach of the paper (Haug, Brandao, Casals): a root Sequence of the Roles Swapper
      Initializer and the Roles Swapper; the Roles Swapper, Attack Swapper and Defense Swapper
      exactly as the paper's figures draw them. The leaves are registered by
-     strategy/team/src/bt_coach.cpp; docs/TEAM.md describes each. -->
+     strategy/team/src/bt_coach.cpp; docs/TEAM.md describes each. The blackboard is written by
+     Scripts only, so that the file runs unchanged in BehaviorTree.CPP 4.10 (its SetBlackboard
+     cannot write a literal into the TeamState entry); the <TreeNodesModel> at the end is what
+     `vsss bt model --coach` prints, for Groot2 (a test checks that they agree). -->
 <root BTCPP_format="4" main_tree_to_execute="Coach">
 
   <BehaviorTree ID="Coach">
@@ -79,7 +82,7 @@
           </ReactiveSequence>
           <Sequence name="ToDefense">
             <SwapToDefenseRoles/>
-            <SetBlackboard output_key="team_state" value="defending"/>
+            <Script code="team_state := defending"/>
           </Sequence>
         </Fallback>
       </Sequence>
@@ -90,7 +93,7 @@
         </ReactiveSequence>
         <Sequence name="ToAttack">
           <SwapToAttackRoles/>
-          <SetBlackboard output_key="team_state" value="attacking"/>
+          <Script code="team_state := attacking"/>
         </Sequence>
       </Fallback>
     </Fallback>
@@ -103,18 +106,18 @@
         <ScriptCondition code="use_two_strikers_mode == true"/>
         <Sequence>
           <ChangeFromTwoStrikersToOneStriker/>
-          <SetBlackboard output_key="use_two_strikers_mode" value="false"/>
+          <Script code="use_two_strikers_mode := false"/>
         </Sequence>
       </Sequence>
       <Sequence name="PenaltyMode">
         <ScriptCondition code="use_penalty_mode == true"/>
         <Sequence>
           <ChangePenaltyKickerToStriker/>
-          <SetBlackboard output_key="use_penalty_mode" value="false"/>
+          <Script code="use_penalty_mode := false"/>
         </Sequence>
       </Sequence>
-      <PressWithTwoStrikers kickoff_mode="{use_two_strikers_mode}"/>
       <SwapStrikerAndAssistant/>
+      <PressWithTwoStrikers kickoff_mode="{use_two_strikers_mode}"/>
       <AlwaysSuccess/>
     </Fallback>
   </BehaviorTree>
@@ -126,7 +129,7 @@
         <ScriptCondition code="use_penalty_mode == true"/>
         <Sequence>
           <ChangePenaltyDefenderToGoalkeeper/>
-          <SetBlackboard output_key="use_penalty_mode" value="false"/>
+          <Script code="use_penalty_mode := false"/>
         </Sequence>
       </Sequence>
       <SwapFullbackAndWingback/>
@@ -134,5 +137,25 @@
       <AlwaysSuccess/>
     </Fallback>
   </BehaviorTree>
+
+  <!-- The coach's nodes for Groot2: the output of `vsss bt model --coach`. -->
+  <TreeNodesModel>
+    <Action ID="ChangeFromTwoStrikersToOneStriker"/>
+    <Action ID="ChangePenaltyDefenderToGoalkeeper"/>
+    <Action ID="ChangePenaltyKickerToStriker"/>
+    <Condition ID="RefereeCommandIs">
+      <input_port name="foul" type="std::string">referee command(s), comma-separated: KICKOFF, ...</input_port>
+      <input_port name="team" type="std::string" default="any">us, them or any</input_port>
+      <input_port name="half" type="std::string" default="any">free ball's half: ours, theirs or any</input_port>
+    </Condition>
+    <Action ID="SetStartingRoles"/>
+    <Condition ID="ShouldContinueAttacking"/>
+    <Condition ID="ShouldContinueDefending"/>
+    <Action ID="SwapFullbackAndWingback"/>
+    <Action ID="SwapGoalkeeperAndWingback"/>
+    <Action ID="SwapStrikerAndAssistant"/>
+    <Action ID="SwapToAttackRoles"/>
+    <Action ID="SwapToDefenseRoles"/>
+  </TreeNodesModel>
 
 </root>

@@ -17,7 +17,12 @@ class TeamFrame {
   // Own frame <-> world frame are the same map (a half turn is its own inverse).
   Vec2 point(Vec2 p) const { return turned_ ? -p : p; }
   Vec2 vector(Vec2 v) const { return turned_ ? -v : v; }
-  double heading(double h) const { return turned_ ? wrapAngle(h + kPi) : h; }
+  double heading(double h) const {
+    if (!turned_) return h;
+    double a = h + kPi;  // one step wraps a heading in (-pi, pi] without fmod
+    if (a > kPi) a -= 2.0 * kPi;
+    return wrapAngle(a);
+  }
   Pose pose(const Pose& p) const { return {point(p.position), heading(p.heading)}; }
   Quadrant quadrant(Quadrant q) const;
 
