@@ -37,7 +37,7 @@ echo "--- vsss serve"; cat "$tmp/serve.txt"
 echo "--- vsss play"; cat "$tmp/play.txt"
 status=0
 # The summary lines that tell the game, with the policy's name in place of "remote".
-for pattern in '^blue ' '^  goal' '^restarts:' '^counters:' '^state hash:'; do
+for pattern in '^blue [a-z]+ [0-9]+ - ' '^  goal' '^restarts:' '^counters:' '^state hash:'; do
   a=$(grep -E "$pattern" "$tmp/match.txt" | sed 's/(.*wall)//' || true)
   b=$(grep -E "$pattern" "$tmp/serve.txt" | sed 's/blue remote/blue bt/; s/(.*wall)//' || true)
   if [ "$a" != "$b" ]; then
