@@ -122,8 +122,7 @@ TEST_CASE("a physics file is strict: unknown keys, wrong types and ranges name f
           parsePhysics("ball: [1, 2]\n", "p.yaml");
         }).starts_with("p.yaml:1:7: 'ball' must be a mapping of its fields"));
   CHECK(errorOf([] { loadPhysics("fira"); }).starts_with("unknown physics profile 'fira'"));
-  CHECK(errorOf([] { loadPhysics("missing.yaml"); }) ==
-        "missing.yaml: no such file");
+  CHECK(errorOf([] { loadPhysics("missing.yaml"); }) == "missing.yaml: no such file");
 }
 
 TEST_CASE("the fit's printed overlay reads back as the same physics") {

@@ -1,8 +1,8 @@
 // The input contract's helpers: strict numbers, bounded files, strict YAML, safe outputs.
 #include <sys/stat.h>
 
-#include <catch2/catch.hpp>
 #include <yaml-cpp/yaml.h>
+#include <catch2/catch.hpp>
 
 #include "tournament_fixtures.h"
 #include "vsss/app/input.h"
@@ -69,8 +69,9 @@ TEST_CASE("a YAML file is one document without duplicate keys") {
   CHECK_THROWS_WITH(loadYamlDocument("a: 1\nb: {c: 2, c: 3}\n", "f.yaml"),
                     "f.yaml:2:11: duplicate key 'c'");
   CHECK_THROWS_WITH(loadYamlDocument("a: 1\na: 2\n", "f.yaml"), "f.yaml:2:1: duplicate key 'a'");
-  CHECK_THROWS_WITH(loadYamlDocument("a: 1\n---\na: 2\n", "f.yaml"),
-                    "f.yaml:2:1: a second YAML document ('---'): a file holds exactly one document");
+  CHECK_THROWS_WITH(
+      loadYamlDocument("a: 1\n---\na: 2\n", "f.yaml"),
+      "f.yaml:2:1: a second YAML document ('---'): a file holds exactly one document");
   CHECK_THROWS_WITH(loadYamlDocument("a: [1\n", "f.yaml"), Catch::StartsWith("f.yaml:2:1: "));
   // yaml-cpp's LoadAll never returned on this one (found by fuzz_scenario_yaml).
   CHECK_THROWS_AS(loadYamlDocument(",\t", "f.yaml"), std::invalid_argument);
@@ -108,8 +109,7 @@ TEST_CASE("an output file is created before the work and renamed into place") {
   const fs::path dir = outDir("output-file");
   fs::create_directories(dir);
   CHECK_THROWS_WITH(OutputFile((dir / "no" / "x.rec").string(), "--record"),
-                    "--record " + (dir / "no" / "x.rec").string() +
-                        ": cannot create a file there");
+                    "--record " + (dir / "no" / "x.rec").string() + ": cannot create a file there");
   {
     OutputFile f((dir / "x.rec").string(), "--record");
     std::ofstream(f.temporary()) << "data";

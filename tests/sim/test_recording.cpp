@@ -77,7 +77,8 @@ TEST_CASE("loading refuses a missing file, another format, another version and t
   CHECK(error() == path + ": truncated (the end marker is missing)");
 }
 
-TEST_CASE("loading refuses impossible numbers: NaN, infinities, bodies off the field, huge counts") {
+TEST_CASE(
+    "loading refuses impossible numbers: NaN, infinities, bodies off the field, huge counts") {
   const std::string path = pathFor("rec_nan.rec");
   auto error = [&](const Recording& r) {
     r.save(path);
@@ -132,6 +133,7 @@ TEST_CASE("loading refuses impossible numbers: NaN, infinities, bodies off the f
     out << bytes;
   }
   CHECK_THROWS_WITH(Recording::load(path),
-                    path + ": truncated or corrupt (16777219 snapshots cannot fit in the rest of "
-                           "the file)");
+                    path +
+                        ": truncated or corrupt (16777219 snapshots cannot fit in the rest of "
+                        "the file)");
 }

@@ -95,16 +95,16 @@ const std::string kComposition = "{Goalkeeper: 1, Striker: 2}";
 TEST_CASE("the spec refuses duplicate keys, extra documents and a bad coach or group size") {
   CHECK_NOTHROW(RolesSpec::parse(spec(kCoach, kComposition), "spec.yaml"));
   // A duplicate key would otherwise keep its first value silently.
-  CHECK_THROWS_WITH(RolesSpec::parse(spec("{role: Coach, role: Coach, authority: [Goalkeeper]}",
-                                          kComposition),
-                                     "spec.yaml"),
-                    "spec.yaml:2:22: duplicate key 'role'");
-  CHECK_THROWS_WITH(RolesSpec::parse(spec(kCoach, kComposition, "coach: {role: Coach}\n"),
-                                     "spec.yaml"),
-                    "spec.yaml:10:1: duplicate key 'coach'");
-  CHECK_THROWS_WITH(RolesSpec::parse(spec(kCoach, "{Goalkeeper: 1, Striker: 1, Striker: 1}"),
-                                     "spec.yaml"),
-                    "spec.yaml:6:37: duplicate key 'Striker'");
+  CHECK_THROWS_WITH(
+      RolesSpec::parse(spec("{role: Coach, role: Coach, authority: [Goalkeeper]}", kComposition),
+                       "spec.yaml"),
+      "spec.yaml:2:22: duplicate key 'role'");
+  CHECK_THROWS_WITH(
+      RolesSpec::parse(spec(kCoach, kComposition, "coach: {role: Coach}\n"), "spec.yaml"),
+      "spec.yaml:10:1: duplicate key 'coach'");
+  CHECK_THROWS_WITH(
+      RolesSpec::parse(spec(kCoach, "{Goalkeeper: 1, Striker: 1, Striker: 1}"), "spec.yaml"),
+      "spec.yaml:6:37: duplicate key 'Striker'");
   CHECK_THROWS_WITH(RolesSpec::parse(spec(kCoach, kComposition, "---\nroles: []\n"), "spec.yaml"),
                     "spec.yaml:11:1: a second YAML document ('---'): the spec is exactly one "
                     "document");
@@ -115,8 +115,7 @@ TEST_CASE("the spec refuses duplicate keys, extra documents and a bad coach or g
       RolesSpec::parse(spec("{role: Coach, authority: Goalkeeper}", kComposition), "spec.yaml"),
       "spec.yaml:2:33: the coach's authority is a non-empty list of roles");
   CHECK_THROWS_WITH(
-      RolesSpec::parse(spec("{role: Referee, authority: [Goalkeeper]}", kComposition),
-                       "spec.yaml"),
+      RolesSpec::parse(spec("{role: Referee, authority: [Goalkeeper]}", kComposition), "spec.yaml"),
       "spec.yaml:2:15: the coach's role must be 'Coach'");
   // Counts whose int sum overflows to 3 once passed as a valid composition.
   CHECK_THROWS_WITH(
