@@ -30,6 +30,10 @@ include(VsssTargets)
 find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(cxxopts REQUIRED)
+# cxxopts' std::regex patterns are constructed in every file that includes it: 7 s of compile
+# time per file in release and 40 s under the sanitizers. Its hand-written parser takes the same
+# flags.
+set_property(TARGET cxxopts::cxxopts APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS CXXOPTS_NO_REGEX)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)       # Boost.Math (header-only): the t distribution

@@ -26,8 +26,9 @@ vsss_library(vsss_app
   PUBLIC_LIBS vsss_sim vsss_strategy vsss_render cxxopts::cxxopts
   PRIVATE_LIBS yaml-cpp Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 
-add_executable(vsss
-  src/main.cpp
+# The subcommands, one file each (app/src/commands.h), as a library: the vsss binary and the tests
+# that run a subcommand in-process link the same objects.
+add_library(vsss_commands STATIC
   src/cmd_bt.cpp
   src/cmd_calibrate.cpp
   src/cmd_match.cpp
@@ -39,7 +40,12 @@ add_executable(vsss
   src/cmd_tournament.cpp
   src/cmd_serve.cpp
   src/cmd_play.cpp)
-target_link_libraries(vsss PRIVATE vsss_app vsss_net)
+target_include_directories(vsss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vsss_commands PUBLIC vsss_app PRIVATE vsss_net)
+vsss_target_defaults(vsss_commands)
+
+add_executable(vsss src/main.cpp)
+target_link_libraries(vsss PRIVATE vsss_commands)
 vsss_target_defaults(vsss)
 
 if(VSSS_FUZZ)

@@ -4,6 +4,9 @@ include(Catch)
 
 add_library(vsss_catch_main OBJECT catch_main.cpp)
 target_link_libraries(vsss_catch_main PUBLIC Catch2::Catch2)
+# Catch2's own runner (the whole framework, about 60 s of compile time at -O2 under the
+# sanitizers) is not code under test: built unoptimised and uninstrumented in every preset.
+target_compile_options(vsss_catch_main PRIVATE -O0 -g0 -fno-sanitize=all)
 
 # vsss_test(<name> LABEL <label> SOURCES ... LIBS ...)
 function(vsss_test name)

@@ -1,5 +1,5 @@
 # The app layer: tournament statistics, planning, files and merging, and the two subcommands run
-# in-process (their sources are compiled in, as the vsss binary does).
+# in-process (linked from vsss_commands, as the vsss binary is).
 find_package(nlohmann_json 3 REQUIRED)  # the tests read summary.json
 vsss_test(test_app LABEL app
   SOURCES
@@ -13,10 +13,7 @@ vsss_test(test_app LABEL app
     test_policies.cpp
     test_match_statistics.cpp
     test_calibrate.cpp
-    ${PROJECT_SOURCE_DIR}/app/src/cmd_tournament.cpp
-    ${PROJECT_SOURCE_DIR}/app/src/cmd_merge.cpp
-  LIBS vsss_app nlohmann_json::nlohmann_json yaml-cpp)
-target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR}/app/src)
+  LIBS vsss_commands nlohmann_json::nlohmann_json yaml-cpp)
 
 # The input contract (docs/INPUT.md) through the real binary: every case once hung, ran for days,
 # gave a silently wrong answer or lost work. Each must now exit 2 (or as stated) with the message.

@@ -12,9 +12,6 @@ vsss_test(test_render LABEL render
   LIBS vsss_render)
 
 # `vsss render` in-process: needs the app layer, which the top level adds before tests/.
-if(TARGET vsss_app)
-  vsss_test(test_render_cli LABEL render
-    SOURCES test_cmd_render.cpp ${PROJECT_SOURCE_DIR}/app/src/cmd_render.cpp
-    LIBS vsss_app vsss_render)
-  target_include_directories(test_render_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/src)
+if(TARGET vsss_commands)
+  vsss_test(test_render_cli LABEL render SOURCES test_cmd_render.cpp LIBS vsss_commands vsss_render)
 endif()
