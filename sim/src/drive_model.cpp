@@ -20,10 +20,9 @@ Vec2 limitLength(Vec2 v, double limit) {
 
 }  // namespace
 
-DriveImpulses driveImpulses(const Pose& pose, Vec2 velocity, double angular_velocity,
+DriveImpulses driveImpulses(Vec2 forward, Vec2 velocity, double angular_velocity,
                             double target_left, double target_right, const RobotModel& m,
                             const RobotDynamics& d, double gravity, double h) {
-  const Vec2 forward = unitFromAngle(pose.heading);
   const Vec2 leftward{-forward.y, forward.x};
   const double half_track = m.wheel_track / 2;
   const double v_forward = dot(velocity, forward);

@@ -25,7 +25,8 @@ struct DriveImpulses {
 // speed (forward speed from the mean, turn rate from the difference) with at most
 // motor_torque / r, part of it spent spinning the wheels up; the casters drag against the
 // forward speed; the wheels stop sideways slip. Each wheel's impulse is limited by its traction.
-DriveImpulses driveImpulses(const Pose& pose, Vec2 velocity, double angular_velocity,
+// `forward` is the robot's heading as a unit vector.
+DriveImpulses driveImpulses(Vec2 forward, Vec2 velocity, double angular_velocity,
                             double target_left, double target_right, const RobotModel& m,
                             const RobotDynamics& d, double gravity, double h);
 

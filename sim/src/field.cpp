@@ -1,6 +1,7 @@
 #include "vsss/sim/field.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -22,26 +23,52 @@ std::string_view toString(Quadrant q) {
   return "none";
 }
 
+namespace {
+
+// The boundary's 16 corners, clockwise from the bottom-left corner triangle.
+std::array<Vec2, 16> boundaryCorners(const FieldModel& f) {
+  const double hx = f.halfLength(), hy = f.halfWidth(), c = f.corner_leg;
+  const double gy = f.goal_width / 2, gx = hx + f.goal_depth;
+  return {{{-hx, -hy + c},
+           {-hx, -gy},
+           {-gx, -gy},
+           {-gx, gy},
+           {-hx, gy},
+           {-hx, hy - c},
+           {-hx + c, hy},
+           {hx - c, hy},
+           {hx, hy - c},
+           {hx, gy},
+           {gx, gy},
+           {gx, -gy},
+           {hx, -gy},
+           {hx, -hy + c},
+           {hx - c, -hy},
+           {-hx + c, -hy}}};
+}
+
+}  // namespace
+
 std::vector<Vec2> FieldModel::boundary() const {
-  const double hx = halfLength(), hy = halfWidth(), c = corner_leg;
-  const double gy = goal_width / 2, gx = hx + goal_depth;
-  // Clockwise, starting at the bottom-left corner triangle.
-  return {{-hx, -hy + c}, {-hx, -gy},    {-gx, -gy},    {-gx, gy},     {-hx, gy}, {-hx, hy - c},
-          {-hx + c, hy},  {hx - c, hy},  {hx, hy - c},  {hx, gy},      {gx, gy},  {gx, -gy},
-          {hx, -gy},      {hx, -hy + c}, {hx - c, -hy}, {-hx + c, -hy}};
+  const auto corners = boundaryCorners(*this);
+  return {corners.begin(), corners.end()};
 }
 
 double FieldModel::signedDistanceInside(Vec2 p) const {
-  const auto poly = boundary();
-  double best = std::numeric_limits<double>::infinity();
+  // Called for every robot corner by the behaviours: no allocation, one square root (the
+  // smallest squared distance gives the smallest distance, the root being monotonic).
+  const auto poly = boundaryCorners(*this);
+  double best_squared = std::numeric_limits<double>::infinity();
   bool inside = false;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
     const Vec2 a = poly[j], b = poly[i];
     const Vec2 ab = b - a;
     const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
-    best = std::min(best, distance(p, a + ab * t));
+    const Vec2 off = p - (a + ab * t);
+    best_squared = std::min(best_squared, dot(off, off));
     if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * ab.x / ab.y) inside = !inside;
   }
+  const double best = std::sqrt(best_squared);
   return inside ? best : -best;
 }
 

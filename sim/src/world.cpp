@@ -239,14 +239,14 @@ struct World::Impl {
     const bool moving = left != 0.0 || right != 0.0;
     if (!moving && !body->IsAwake()) return;  // a resting robot stays asleep
 
-    const Pose pose{fromB2(body->GetPosition()), body->GetAngle()};
-    const auto j =
-        detail::driveImpulses(pose, fromB2(body->GetLinearVelocity()), body->GetAngularVelocity(),
-                              left, right, config.robot, dynamics, config.gravity, h);
-    const Vec2 forward = unitFromAngle(pose.heading);
+    const Vec2 position = fromB2(body->GetPosition());
+    const Vec2 forward = unitFromAngle(body->GetAngle());
+    const auto j = detail::driveImpulses(forward, fromB2(body->GetLinearVelocity()),
+                                         body->GetAngularVelocity(), left, right, config.robot,
+                                         dynamics, config.gravity, h);
     const Vec2 to_left_wheel = Vec2{-forward.y, forward.x} * (config.robot.wheel_track / 2);
-    body->ApplyLinearImpulse(toB2(j.left), toB2(pose.position + to_left_wheel), moving);
-    body->ApplyLinearImpulse(toB2(j.right), toB2(pose.position - to_left_wheel), moving);
+    body->ApplyLinearImpulse(toB2(j.left), toB2(position + to_left_wheel), moving);
+    body->ApplyLinearImpulse(toB2(j.right), toB2(position - to_left_wheel), moving);
     body->ApplyLinearImpulseToCenter(toB2(j.centre), moving);
   }
 

@@ -63,17 +63,17 @@ double areaGap(const sim::FieldModel& f, sim::Side side, Vec2 p) {
   return std::hypot(dx, dy);
 }
 
-// The speed from which a robot heading toward `side`'s area still stops short of it, braking at
-// `brake` (m/s^2), m/s. No limit
-// when it heads away or is already inside (it must be free to leave).
-double areaSpeedLimit(const sim::FieldModel& f, sim::Side side, Vec2 p, double heading,
+// The speed from which a robot heading along `direction` (a unit vector) toward `side`'s area
+// still stops short of it, braking at `brake` (m/s^2), m/s. No limit when it heads away or is
+// already inside (it must be free to leave).
+double areaSpeedLimit(const sim::FieldModel& f, sim::Side side, Vec2 p, Vec2 direction,
                       double brake) {
   const double gap = areaGap(f, side, p);
   if (gap <= 0.0) return 1e9;
   const Vec2 nearest{
       sim::sign(side) * std::max(sim::sign(side) * p.x, f.halfLength() - f.goal_area_depth),
       std::clamp(p.y, -f.goal_area_width / 2, f.goal_area_width / 2)};
-  if (sim::dot(sim::unitFromAngle(heading), nearest - p) <= 0.0) return 1e9;
+  if (sim::dot(direction, nearest - p) <= 0.0) return 1e9;
   return std::sqrt(2.0 * brake * std::max(0.0, gap - 0.02)) + 0.05;
 }
 
@@ -154,24 +154,30 @@ RobotAction Behaviours::goTo(const Context& c, Vec2 target, std::optional<double
       heading = sim::wrapAngle(goal_heading + side * sim::kPi / 2);
     }
   }
+  // The heading's unit vector, recomputed only when the heading changes.
+  Vec2 direction = sim::unitFromAngle(heading);
+  auto turnTo = [&](double h) {
+    if (h == heading) return;
+    heading = h;
+    direction = sim::unitFromAngle(h);
+  };
   if (!isKeeper(c.roles[c.id])) {
-    heading = guardArea(c.field, sim::Side::Left, here, heading, p_.area_guard);
-    speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Left, here, heading, p_.brake));
+    turnTo(guardArea(c.field, sim::Side::Left, here, heading, p_.area_guard));
+    speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Left, here, direction, p_.brake));
     if (!may_enter_their_area) {
-      heading = guardArea(c.field, sim::Side::Right, here, heading, p_.area_guard);
-      speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Right, here, heading, p_.brake));
+      turnTo(guardArea(c.field, sim::Side::Right, here, heading, p_.area_guard));
+      speed = std::min(speed, areaSpeedLimit(c.field, sim::Side::Right, here, direction, p_.brake));
     }
   }
   Steer& steer = steer_[c.id];
-  const Vec2 wanted = sim::unitFromAngle(heading);
   const double smoothing = p_.steer_smoothing * c.robot.command_latency;  // s
   if (smoothing > 0 && steer.time >= 0 && c.obs.time - steer.time < 0.1 &&
       sim::norm(steer.direction) > 0) {
     const double keep = std::exp(-(c.obs.time - steer.time) / smoothing);
-    const Vec2 mixed = steer.direction * keep + wanted * (1 - keep);
-    if (sim::norm(mixed) > 1e-3) heading = sim::angleOf(mixed);
+    const Vec2 mixed = steer.direction * keep + direction * (1 - keep);
+    if (sim::norm(mixed) > 1e-3) turnTo(sim::angleOf(mixed));
   }
-  steer.direction = sim::unitFromAngle(heading);
+  steer.direction = direction;
   steer.time = c.obs.time;
   const double arrive = approach ? 1.0 : std::min(1.0, gap / p_.drive.arrive_radius);
   a.wheels = drive_[c.id].followHeading(c.me, heading, speed * arrive, c.robot);
