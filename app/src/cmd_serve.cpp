@@ -3,12 +3,14 @@
 #include <cinttypes>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
+#include "game_flags.h"
 #include "vsss/app/cli.h"
 #include "vsss/app/input.h"
 #include "vsss/app/match_report.h"
-#include "vsss/app/physics.h"
+#include "vsss/app/output_dir.h"
 #include "vsss/app/policies.h"
 #include "vsss/net/server.h"
 #include "vsss/sim/match.h"
@@ -48,33 +50,22 @@ int runServe(int argc, char** argv) {
   return guarded("serve", [&] {
     cxxopts::Options options("vsss serve",
                              "Serve a game over the league's protocols (FIRASim + VSSReferee)");
-    options.add_options()("blue", "Blue team: a policy name or 'remote'",
-                          cxxopts::value<std::string>())(
-        "yellow", "Yellow team: a policy name or 'remote'", cxxopts::value<std::string>())(
-        "seed", "Match seed", cxxopts::value<std::string>()->default_value("1"))(
-        "duration", "Seconds of play in the game (two halves), in (0, 1200]",
-        cxxopts::value<std::string>()->default_value("600"))(
-        "overtime", "Play two overtime halves when level")("record", "Save the recording to FILE",
-                                                           cxxopts::value<std::string>())(
-        "vision-noise", "Gaussian vision noise on positions, m, in [0, 0.1]",
-        cxxopts::value<std::string>()->default_value("0.002"))(
-        "heading-noise", "Gaussian vision noise on headings, rad, in [0, pi]",
-        cxxopts::value<std::string>()->default_value("0.01"))(
-        "latency", "Vision latency in ticks, 0..60",
-        cxxopts::value<std::string>()->default_value("0"))(
-        "physics", kPhysicsHelp, cxxopts::value<std::string>()->default_value("firasim"))(
-        "referee", "automatic, or none (GAME_ON throughout; replacements allowed)",
-        cxxopts::value<std::string>()->default_value("automatic"))(
+    addGameOptions(options, "Blue team: a policy spec (as vsss match) or 'remote'",
+                   "Yellow team: a policy spec or 'remote'");
+    options.add_options()("referee",
+                          "automatic, or none (GAME_ON throughout; replacements allowed)",
+                          cxxopts::value<std::string>()->default_value("automatic"))(
         "lockstep", "After each frame wait for every remote team's commands (the default)")(
         "realtime", "60 frames per second of wall time, no waiting")(
-        "frame-timeout", "Lockstep: s of wall time a frame waits for a team",
-        cxxopts::value<double>()->default_value("1"))(
-        "placement-timeout", "s of wall time to wait for a team's placement",
-        cxxopts::value<double>()->default_value("1"))(
-        "command-timeout", "s of simulated time without commands after which a team's robots stop",
-        cxxopts::value<double>())("connect-timeout",
-                                  "s to wait for the remote teams before the game",
-                                  cxxopts::value<double>()->default_value("10"))(
+        "frame-timeout", "Lockstep: s of wall time a frame waits for a team, in (0, 3600]",
+        cxxopts::value<std::string>()->default_value("1"))(
+        "placement-timeout", "s of wall time to wait for a team's placement, in (0, 3600]",
+        cxxopts::value<std::string>()->default_value("1"))(
+        "command-timeout",
+        "s of simulated time without commands after which a team's robots stop, in (0, 3600]",
+        cxxopts::value<std::string>())(
+        "connect-timeout", "s to wait for the remote teams before the game, in (0, 3600]",
+        cxxopts::value<std::string>()->default_value("10"))(
         "commands", "Listen for Packet here",
         cxxopts::value<std::string>()->default_value("127.0.0.1:20011"))(
         "placements", "Listen for VSSRef_Placement here",
@@ -93,12 +84,9 @@ int runServe(int argc, char** argv) {
         "other-hosts", "Allow destinations outside 127.0.0.0/8");
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
-    if (!args.count("blue") || !args.count("yellow")) {
-      throw UsageError("--blue and --yellow are required");
-    }
-    const std::string blue = args["blue"].as<std::string>();
-    const std::string yellow = args["yellow"].as<std::string>();
-    const double duration = flagNumber(args, "duration", limits::kGameSeconds);
+    const GameFlags flags = readGameFlags(args, "serve");
+    const std::string& blue = flags.blue;
+    const std::string& yellow = flags.yellow;
     const std::string referee = args["referee"].as<std::string>();
     if (referee != "automatic" && referee != "none") {
       throw UsageError("--referee is automatic or none");
@@ -106,19 +94,15 @@ int runServe(int argc, char** argv) {
     if (args.count("lockstep") && args.count("realtime")) {
       throw UsageError("--lockstep and --realtime exclude each other");
     }
-    for (const char* flag : {"frame-timeout", "placement-timeout", "connect-timeout"}) {
-      if (!(args[flag].as<double>() > 0))
-        throw UsageError(std::string("--") + flag + " must be > 0");
-    }
+    constexpr NumberRange kTimeout{0.0, 3600.0, "s", true};
 
     net::ServeOptions net;
     net.realtime = args.count("realtime") > 0;
-    net.frame_timeout = args["frame-timeout"].as<double>();
-    net.placement_timeout = args["placement-timeout"].as<double>();
-    net.connect_timeout = args["connect-timeout"].as<double>();
+    net.frame_timeout = flagNumber(args, "frame-timeout", kTimeout);
+    net.placement_timeout = flagNumber(args, "placement-timeout", kTimeout);
+    net.connect_timeout = flagNumber(args, "connect-timeout", kTimeout);
     if (args.count("command-timeout")) {
-      net.command_timeout = args["command-timeout"].as<double>();
-      if (!(*net.command_timeout > 0)) throw UsageError("--command-timeout must be > 0");
+      net.command_timeout = flagNumber(args, "command-timeout", kTimeout);
     }
     net.reach.multicast = args.count("multicast") > 0;
     net.reach.other_hosts = args.count("other-hosts") > 0;
@@ -136,20 +120,12 @@ int runServe(int argc, char** argv) {
     }
     net.replacement_free = referee == "none";
 
-    sim::MatchConfig config;
-    config.seed = flagSeed(args, "seed");
-    config.referee.half_duration = duration / 2;
-    config.referee.overtime = args.count("overtime") > 0;
+    sim::MatchConfig config = flags.config;
     config.referee.automatic = referee == "automatic";
     config.begin_with_kickoff = referee == "automatic";
-    config.vision.position_sd = flagNumber(args, "vision-noise", limits::kVisionNoise);
-    config.vision.heading_sd = flagNumber(args, "heading-noise", limits::kHeadingNoise);
-    config.vision.latency_ticks =
-        static_cast<int>(flagWhole(args, "latency", 0, limits::kMaxLatencyTicks, "ticks"));
-    config.sim = loadPhysics(args["physics"].as<std::string>());
-    config.record = args.count("record") > 0;
-    config.description = "vsss serve --blue " + blue + " --yellow " + yellow + " --seed " +
-                         std::to_string(config.seed);
+    // Before the game: a path that cannot be written fails now, not after the game.
+    std::optional<OutputFile> record;
+    if (flags.record_path) record.emplace(*flags.record_path, "--record");
     net.first_left = config.first_left;
 
     const std::array<bool, sim::kTeams> remote{blue == "remote", yellow == "remote"};
@@ -176,10 +152,11 @@ int runServe(int argc, char** argv) {
     printMatchSummary(std::cout, run.result, blue, yellow);
     std::printf("state hash: %016" PRIx64 "\n", run.result.final_hash);
     printNetSummary(hub.counters(), run, net.realtime, remote);
-    if (config.record) {
-      const std::string path = args["record"].as<std::string>();
-      match.recording()->save(path);
-      std::printf("recording: %s (%zu ticks)\n", path.c_str(), match.recording()->snapshots.size());
+    if (record) {
+      match.recording()->save(record->temporary());
+      record->commit();
+      std::printf("recording: %s (%zu ticks)\n", flags.record_path->c_str(),
+                  match.recording()->snapshots.size());
     }
     return kExitOk;
   });

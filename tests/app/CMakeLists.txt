@@ -58,6 +58,11 @@ input_test("match --latency 1e9" 2 "--latency '1e9' is not a decimal whole numbe
            match --blue idle --yellow idle --latency 1e9)
 input_test("match --vision-noise 1e300" 2 "--vision-noise '1e300' is outside the allowed range: must be in [0, 0.1] m"
            match --blue idle --yellow idle --vision-noise 1e300)
+input_test("serve --frame-timeout 0x10 (was read as 0)" 2
+           "--frame-timeout '0x10' is not a decimal number" serve --blue bt --yellow fsm --frame-timeout 0x10)
+input_test("serve --record is checked before any socket opens" 2
+           "--record /nonexistent/x.rec: cannot create a file there"
+           serve --blue bt --yellow fsm --record /nonexistent/x.rec)
 input_test("tournament --games says which flag" 2 "--games 'many' is not a decimal whole number"
            tournament --blue bt --yellow fsm --games many --out @TMP@/t)
 input_test("tournament --games 4294967300" 2 "--games '4294967300' is outside the allowed range"
