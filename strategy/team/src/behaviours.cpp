@@ -420,6 +420,21 @@ double wallGap(const sim::FieldModel& f, const sim::Pose& pose, double half, dou
   return gap;
 }
 
+// wallGap when it may be at most `enough`; otherwise possibly only a lower bound above `enough`,
+// found from the centre alone (most calls: the robot is nowhere near a wall). The field holds the
+// octagon of its walls and corner triangles, no corner is farther than half * sqrt(2) from the
+// centre, and the 1e-9 m keeps the bound clear of rounding: comparisons with `enough` come out
+// as with the exact gap.
+double wallGapUpTo(const sim::FieldModel& f, const sim::Pose& pose, double half, double enough) {
+  const double ax = std::abs(pose.position.x), ay = std::abs(pose.position.y);
+  const double hx = f.halfLength(), hy = f.halfWidth();
+  const double inside =
+      std::min({hx - ax, hy - ay, (hx + hy - f.corner_leg - ax - ay) / std::sqrt(2.0)});
+  const double bound = inside - half * std::sqrt(2.0);
+  if (bound > enough + 1e-9) return bound;
+  return wallGap(f, pose, half, 0.0);
+}
+
 }  // namespace
 
 RobotAction Behaviours::unwedge(const Context& c, const RobotAction& wanted) {
@@ -427,7 +442,8 @@ RobotAction Behaviours::unwedge(const Context& c, const RobotAction& wanted) {
   const double now = c.obs.time;
   const double half = c.robot.size / 2;
   // Free once a corner is clear of the wall by twice the contact distance.
-  if (now < w.free_until && wallGap(c.field, c.me.pose, half, 0.0) > 2 * p_.wedge_contact) {
+  if (now < w.free_until &&
+      wallGapUpTo(c.field, c.me.pose, half, 2 * p_.wedge_contact) > 2 * p_.wedge_contact) {
     w.free_until = -1.0;
   }
   if (now < w.free_until) {
@@ -438,7 +454,7 @@ RobotAction Behaviours::unwedge(const Context& c, const RobotAction& wanted) {
                       c.robot.wheel_track;  // rad/s asked for
   const bool stuck = std::abs(turn) > 2.0 && std::abs(c.me.angular_velocity) < 1.0 &&
                      sim::norm(c.me.velocity) < 0.06 &&
-                     wallGap(c.field, c.me.pose, half, 0.0) < p_.wedge_contact;
+                     wallGapUpTo(c.field, c.me.pose, half, p_.wedge_contact) < p_.wedge_contact;
   if (!stuck) {
     w.since = -1.0;
     return wanted;
