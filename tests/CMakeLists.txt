@@ -4,8 +4,8 @@ include(Catch)
 
 add_library(vsss_catch_main OBJECT catch_main.cpp)
 target_link_libraries(vsss_catch_main PUBLIC Catch2::Catch2)
-# Catch2's own runner (the whole framework, about 60 s of compile time at -O2 under the
-# sanitizers) is not code under test: built unoptimised and uninstrumented in every preset.
+# Catch2's own runner (the whole framework: 161 s of compile time at -O2 under the sanitizers,
+# 30 s in release) is not code under test: built unoptimised and uninstrumented in every preset.
 target_compile_options(vsss_catch_main PRIVATE -O0 -g0 -fno-sanitize=all)
 
 # vsss_test(<name> LABEL <label> SOURCES ... LIBS ...)
