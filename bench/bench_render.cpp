@@ -1,5 +1,6 @@
 // bench_render: frames per second of the off-screen renderer at 800x700 with every overlay on,
-// for each step of drawing (scene building, tessellation, OSMesa/llvmpipe) and for drawing plus
+// for each step of drawing (scene building, tessellation, OSMesa/llvmpipe), with the frame's
+// backdrop kept from the last frame (a window of frames) and redrawn, and for drawing plus
 // PNG encoding (our encoder over zlib) at several zlib levels and row filters. The project's
 // default (PngOptions{}) is zlib level 1 with the Up filter.
 // Usage: bench_render [frames per measurement, default 200] [output PNG, default /tmp/...]
@@ -98,6 +99,14 @@ int main(int argc, char** argv) {
       frames, [&](int k) { backend->draw(buildFrameScene(inputs[k], field, options), image); });
   std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "drawing (scene + tessellation + GL)",
               draw, 1e3 / draw);
+  // The first frame of a window, or a window whose field changes every frame: the goals' tints
+  // follow the ends, so alternating ends gives every frame a backdrop the last one lacked.
+  std::vector<FrameInput> swapping = inputs;
+  for (int k = 1; k < frames; k += 2) swapping[k].snapshot.world.left_team = Team::Yellow;
+  const double cold = bestFps(
+      frames, [&](int k) { backend->draw(buildFrameScene(swapping[k], field, options), image); });
+  std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "drawing, the backdrop redrawn each frame",
+              cold, 1e3 / cold);
   const double fresh = bestFps(
       frames, [&](int k) { (void)backend->draw(buildFrameScene(inputs[k], field, options)); });
   std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "drawing into a new image each frame",

@@ -1,5 +1,5 @@
-// Builds a frame's scene: field, trails, targets, robots, ball, labels, then the header and
-// footer bands, in that painting order.
+// Builds a frame's scene: the backdrop (field, header and footer bands, legend), then trails,
+// targets, robots, ball and labels cut to the field's view, then the header and footer texts.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -86,7 +86,23 @@ class FrameBuilder {
   }
 
   Scene build() {
+    // The backdrop first (field, bands, legend: the same in every frame of a window), then what
+    // moves. World items are cut to the field's view, so the bands stay on top of them.
     field();
+    const double top = o_.header ? m_.band(kHeaderRows) : 0.0;
+    const double legend_top = o_.height - legendBand(o_, m_);
+    const double bottom = legend_top - (o_.overlays.active_path ? m_.band(kFooterRows) : 0.0);
+    const double w = o_.width;
+    if (o_.header) band(0, top, "header");
+    if (o_.overlays.active_path) band(bottom, legend_top, "footer");
+    if (o_.legend) {
+      band(legend_top, o_.height, "legend");
+      addLegend(scene_, {m_.pad(), legend_top + m_.pad(), w - m_.pad(), o_.height - m_.pad()},
+                m_.text());
+    }
+    scene_.backdrop = scene_.items.size();
+    scene_.world_clip = Rect{0.0, top, w, std::max(top, bottom)};
+
     if (o_.overlays.ball_trail) trail(in_.trails.ball, palette::kBall, "trail ball");
     if (o_.overlays.robot_trails) {
       for (Team t : {Team::Blue, Team::Yellow}) {
@@ -104,12 +120,7 @@ class FrameBuilder {
       for (int id = 0; id < sim::kRobotsPerTeam; ++id) label(t, id);
     }
     if (o_.header) header();
-    if (o_.overlays.active_path) footer();
-    if (o_.legend) {
-      const double h = o_.height, top = h - legendBand(o_, m_), w = o_.width;
-      addPx(Fill{{{0, top}, {w, top}, {w, h}, {0, h}}, palette::kBackground}, "legend");
-      addLegend(scene_, {m_.pad(), top + m_.pad(), w - m_.pad(), h - m_.pad()}, m_.text());
-    }
+    if (o_.overlays.active_path) footer(bottom);
     return std::move(scene_);
   }
 
@@ -118,6 +129,11 @@ class FrameBuilder {
   const sim::WorldState& world() const { return in_.snapshot.world; }
 
   void add(Shape s, std::string tag) { scene_.add(std::move(s), Space::World, std::move(tag)); }
+  // A full-width band of the background colour from y0 to y1 px.
+  void band(double y0, double y1, std::string tag) {
+    const double w = o_.width;
+    addPx(Fill{{{0, y0}, {w, y0}, {w, y1}, {0, y1}}, palette::kBackground}, std::move(tag));
+  }
   void addPx(Shape s, std::string tag) { scene_.add(std::move(s), Space::Pixel, std::move(tag)); }
   void line(Vec2 a, Vec2 b, std::string tag, double width) {
     add(Stroke{{a, b}, palette::kLine, width}, std::move(tag));
@@ -265,9 +281,6 @@ class FrameBuilder {
   void header() {
     const double w = o_.width, x0 = m_.pad(), x1 = w - m_.pad();
     const double third = w / 3 - 2 * m_.pad(), half = w / 2 - 2 * m_.pad();
-    addPx(Fill{{{0, 0}, {w, 0}, {w, m_.band(kHeaderRows)}, {0, m_.band(kHeaderRows)}},
-               palette::kBackground},
-          "header");
     auto text = [&](int row, double x, Align align, double width, const std::string& s, Rgba colour,
                     std::string tag) {
       const Vec2 at{x, m_.pad() + row * m_.row()};
@@ -299,9 +312,9 @@ class FrameBuilder {
          "header state " + teamName(right));
   }
 
-  void footer() {
-    const double w = o_.width, h = o_.height - legendBand(o_, m_), top = h - m_.band(kFooterRows);
-    addPx(Fill{{{0, top}, {w, top}, {w, h}, {0, h}}, palette::kBackground}, "footer");
+  // The active paths, in the footer band that starts at `top` px.
+  void footer(double top) {
+    const double w = o_.width;
     double y = top + m_.pad();
     for (Team t : {Team::Blue, Team::Yellow}) {
       const std::string& path = in_.labels[sim::index(t)].active_path;

@@ -1,12 +1,42 @@
 #pragma once
-// Draws a DrawList with the GL context current on this thread (fixed-function GL 1.4, which
-// OSMesa and a compatibility-profile EGL context both provide). Shared by the GL backends.
+// Draws Scenes into Images with the GL context current on this thread: fixed-function drawing
+// into a framebuffer object, read back with glReadPixels (GL 3.0 framebuffer objects and
+// ARB_copy_image, which OSMesa's llvmpipe and a compatibility-profile EGL context provide).
+// Shared by the GL backends.
+#include <cstdint>
+
+#include "vsss/render/image.h"
+#include "vsss/render/scene.h"
 #include "vsss/render/tessellate.h"
 
 namespace vsss::render::detail {
 
-// Clears to the background and draws every triangle with alpha blending, pixel (0, 0) at the
-// framebuffer's first row. Throws BackendError on a GL error.
-void drawWithCurrentContext(const DrawList& list);
+class GlCanvas {
+ public:
+  // Draws `scene` into `image` (resized to the scene). A scene with a backdrop (Scene::backdrop)
+  // keeps the backdrop's pixels in a texture: the next scene with the same backdrop copies them
+  // instead of drawing them again. Throws BackendError on a GL error. GL objects are made at the
+  // first draw and live as long as the context.
+  void draw(const Scene& scene, Image& image);
+
+ private:
+  struct Target {
+    std::uint32_t texture = 0;
+    std::uint32_t framebuffer = 0;
+  };
+  void resize(int width, int height);
+  void bind(const Target& target) const;
+  void drawItems(const Scene& scene, std::size_t first, std::size_t last);
+  bool sameBackdrop(const Scene& scene) const;
+
+  int width_ = 0;
+  int height_ = 0;
+  bool can_copy_ = false;  // ARB_copy_image: the backdrop can be copied, so it is kept
+  Target frame_;
+  Target backdrop_;
+  Scene kept_;  // the scene whose backdrop backdrop_ holds (its items: the backdrop only)
+  bool kept_valid_ = false;
+  DrawList list_;  // reused: its vertex array keeps its capacity from frame to frame
+};
 
 }  // namespace vsss::render::detail

@@ -1,6 +1,8 @@
-// The OSMesa backend: a software GL context (llvmpipe) rendering straight into an Image.
+// The OSMesa backend: a software GL context (llvmpipe). OSMesa's own buffer is a 1x1 pixel that
+// only makes the context current; frames are drawn into framebuffer objects (gl_draw.h).
 #include <GL/osmesa.h>
 
+#include <array>
 #include <string>
 
 #include "gl_draw.h"
@@ -26,7 +28,10 @@ class OsmesaBackend final : public Backend {
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (context_ == nullptr) throw BackendError("OSMesa could not create a GL context");
   }
-  ~OsmesaBackend() override { OSMesaDestroyContext(context_); }
+  ~OsmesaBackend() override {
+    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context_);
+  }
   OsmesaBackend(const OsmesaBackend&) = delete;
   OsmesaBackend& operator=(const OsmesaBackend&) = delete;
 
@@ -38,28 +43,14 @@ class OsmesaBackend final : public Backend {
                                   std::to_string(scene.height) + " is outside 1.." +
                                   std::to_string(kMaxImageSide) + " px per side");
     }
-    tessellate(scene, list_);
-    if (image.width != scene.width || image.height != scene.height ||
-        image.rgba.size() != static_cast<std::size_t>(scene.width) * scene.height * 4) {
-      image = Image(scene.width, scene.height);
+    if (!OSMesaMakeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+      throw BackendError("OSMesa could not make its context current");
     }
-    if (!OSMesaMakeCurrent(context_, image.rgba.data(), GL_UNSIGNED_BYTE, scene.width,
-                           scene.height)) {
-      throw BackendError("OSMesa could not bind a " + std::to_string(scene.width) + "x" +
-                         std::to_string(scene.height) + " buffer");
-    }
-    OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top of the picture
     if (renderer_.empty()) {
       const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
       renderer_ = r != nullptr ? r : "unknown renderer";
     }
-    try {
-      detail::drawWithCurrentContext(list_);
-    } catch (...) {
-      release();
-      throw;
-    }
-    release();
+    canvas_.draw(scene, image);
   }
 
   std::string name() const override {
@@ -67,11 +58,9 @@ class OsmesaBackend final : public Backend {
   }
 
  private:
-  // Unbinds so the context never points at an image that has moved on.
-  static void release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
-
   OSMesaContext context_ = nullptr;
-  DrawList list_;  // reused: its vertex array keeps its capacity from frame to frame
+  std::array<unsigned char, 4> pixel_{};  // OSMesa's buffer: the context stays bound to it
+  detail::GlCanvas canvas_;
   std::string renderer_;
 };
 

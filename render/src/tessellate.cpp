@@ -77,9 +77,42 @@ bool inTriangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c, double s) {
          s * cross(a - c, p - c) >= 0;
 }
 
+// The part of triangle abc inside `box`, as a convex polygon of up to 7 points (Sutherland-
+// Hodgman against the box's four sides); `n` is set to its point count (0 when outside).
+std::array<Vec2, 9> clipTriangle(Vec2 a, Vec2 b, Vec2 c, const Rect& box, std::size_t& n) {
+  std::array<Vec2, 9> poly{a, b, c}, next{};
+  n = 3;
+  // Each side: signed distance inside (>= 0 keeps the point).
+  auto side = [&](int k, Vec2 p) {
+    switch (k) {
+      case 0:
+        return p.x - box.x0;
+      case 1:
+        return box.x1 - p.x;
+      case 2:
+        return p.y - box.y0;
+      default:
+        return box.y1 - p.y;
+    }
+  };
+  for (int k = 0; k < 4 && n > 0; ++k) {
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = poly[i], q = poly[(i + 1) % n];
+      const double dp = side(k, p), dq = side(k, q);
+      if (dp >= 0) next[m++] = p;
+      if ((dp >= 0) != (dq >= 0)) next[m++] = p + (q - p) * (dp / (dp - dq));
+    }
+    poly = next;
+    n = m;
+  }
+  return poly;
+}
+
 class Tessellator {
  public:
-  Tessellator(const View& view, std::vector<Vertex>& out) : view_(view), out_(out) {}
+  Tessellator(const Scene& scene, std::vector<Vertex>& out)
+      : view_(scene.view), clip_(scene.world_clip), out_(out) {}
 
   void item(const Item& item) {
     space_ = item.space;
@@ -102,6 +135,16 @@ class Tessellator {
   }
 
   void triangle(Vec2 a, Vec2 b, Vec2 c, Rgba colour) {
+    if (space_ == Space::World && clip_ &&
+        !(clip_->contains(a) && clip_->contains(b) && clip_->contains(c))) {
+      std::size_t n = 0;
+      const auto poly = clipTriangle(a, b, c, *clip_, n);
+      for (std::size_t i = 1; i + 1 < n; ++i) emit(poly[0], poly[i], poly[i + 1], colour);
+      return;
+    }
+    emit(a, b, c, colour);
+  }
+  void emit(Vec2 a, Vec2 b, Vec2 c, Rgba colour) {
     for (Vec2 p : {a, b, c})
       out_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), colour});
   }
@@ -223,11 +266,22 @@ class Tessellator {
       quad({x - pad, y - pad}, {x + w + pad, y - pad}, {x + w + pad, y + h + pad},
            {x - pad, y + h + pad}, *t.box);
     }
-    appendText(text, x, y, height, t.colour, out_);
+    if (space_ == Space::Pixel || !clip_) {
+      appendText(text, x, y, height, t.colour, out_);
+      return;
+    }
+    glyphs_.clear();  // world text (labels) is cut to the clip like any other world item
+    appendText(text, x, y, height, t.colour, glyphs_);
+    auto at = [&](std::size_t i) { return Vec2{glyphs_[i].x, glyphs_[i].y}; };
+    for (std::size_t i = 0; i + 2 < glyphs_.size(); i += 3) {
+      triangle(at(i), at(i + 1), at(i + 2), t.colour);
+    }
   }
 
   const View& view_;
+  const std::optional<Rect>& clip_;
   std::vector<Vertex>& out_;
+  std::vector<Vertex> glyphs_;
   Space space_ = Space::World;
 };
 
@@ -289,13 +343,14 @@ std::vector<std::array<Vec2, 3>> triangulate(const std::vector<Vec2>& polygon) {
   return out;
 }
 
-void tessellate(const Scene& scene, DrawList& list) {
+void tessellate(const Scene& scene, DrawList& list, std::size_t first, std::size_t last) {
   list.width = scene.width;
   list.height = scene.height;
   list.background = scene.background;
   list.triangles.clear();
-  Tessellator t(scene.view, list.triangles);
-  for (const auto& item : scene.items) t.item(item);
+  Tessellator t(scene, list.triangles);
+  last = std::min(last, scene.items.size());
+  for (std::size_t i = first; i < last; ++i) t.item(scene.items[i]);
 }
 
 DrawList tessellate(const Scene& scene) {

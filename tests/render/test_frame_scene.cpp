@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -6,6 +7,7 @@
 #include "frame_fixtures.h"
 #include "vsss/render/frame.h"
 #include "vsss/render/palette.h"
+#include "vsss/render/tessellate.h"
 #include "vsss/render/text.h"
 
 using namespace vsss::render;
@@ -245,4 +247,46 @@ TEST_CASE("long texts are cut to the frame, odd sizes and values never throw") {
     o.height = h;
     CHECK_NOTHROW(buildFrameScene(in, {}, o));
   }
+}
+
+TEST_CASE("the backdrop is what every frame shares and world items stay out of the bands") {
+  FrameOptions o;
+  o.overlays = Overlays::all();
+  o.legend = true;
+  const Scene s = buildFrameScene(test::sampleFrame(), {}, o);
+  REQUIRE(s.backdrop > 0);
+  REQUIRE(s.backdrop < s.items.size());
+  auto inBackdrop = [&](std::string_view tag) {
+    for (std::size_t i = 0; i < s.items.size(); ++i) {
+      if (s.items[i].tag == tag) return i < s.backdrop;
+    }
+    FAIL("no item " << tag);
+    return false;
+  };
+  for (const char* tag : {"field", "line boundary", "header", "footer", "legend"}) {
+    INFO(tag);
+    CHECK(inBackdrop(tag));
+  }
+  for (const char* tag : {"ball", "robot blue 0", "label yellow 2", "header time", "path blue"}) {
+    INFO(tag);
+    CHECK_FALSE(inBackdrop(tag));
+  }
+  // The clip runs from the header band's bottom to the footer band's top, the width of the frame.
+  REQUIRE(s.world_clip.has_value());
+  const auto& header = std::get<Fill>(s.find("header")->shape).points;
+  const auto& footer = std::get<Fill>(s.find("footer")->shape).points;
+  CHECK(s.world_clip->y0 == Approx(header[2].y));
+  CHECK(s.world_clip->y1 == Approx(footer[0].y));
+  CHECK(s.world_clip->width() == Approx(800.0));
+  // A robot on the bottom wall: its label would reach the footer band, and is cut at its top.
+  FrameInput low = test::sampleFrame();
+  low.snapshot.world.robot(vsss::sim::Team::Blue, 2).pose = {{0.1, -0.61}, 0.0};
+  const Scene cut = buildFrameScene(low, {}, o);
+  DrawList label;
+  const auto at = static_cast<std::size_t>(cut.find("label blue 2") - cut.items.data());
+  tessellate(cut, label, at, at + 1);
+  REQUIRE_FALSE(label.triangles.empty());
+  float lowest = 0.0f;
+  for (const Vertex& v : label.triangles) lowest = std::max(lowest, v.y);
+  CHECK(lowest == Approx(cut.world_clip->y1));
 }

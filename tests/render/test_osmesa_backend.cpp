@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -114,6 +115,33 @@ TEST_CASE("the same scene gives the same pixels, across backends and sizes in be
   (void)backend().draw(other);
   CHECK(backend().draw(scene) == first);
   CHECK(makeOsmesaBackend()->draw(scene) == first);
+}
+
+TEST_CASE("frames that share a backdrop draw as if each were drawn alone") {
+  FrameOptions o;
+  o.overlays = Overlays::all();
+  o.legend = true;
+  FrameInput a = test::sampleFrame();
+  FrameInput b = a;
+  b.snapshot.world.ball.position = {-0.4, -0.3};
+  b.snapshot.world.robot(Team::Blue, 1).pose = {{0.2, 0.1}, 1.0};
+  b.snapshot.world.time += 1.0;
+  FrameInput swapped = b;  // another backdrop: the goals' tints follow the ends
+  swapped.snapshot.world.left_team = Team::Yellow;
+  const Scene sa = buildFrameScene(a, {}, o), sb = buildFrameScene(b, {}, o);
+  const Scene ss = buildFrameScene(swapped, {}, o);
+  REQUIRE(sa.backdrop > 0);
+  REQUIRE(std::equal(sa.items.begin(), sa.items.begin() + static_cast<std::ptrdiff_t>(sa.backdrop),
+                     sb.items.begin()));
+  auto alone = [](const Scene& s) { return makeOsmesaBackend()->draw(s); };
+  auto sequence = makeOsmesaBackend();
+  Image image;
+  for (const Scene* s : {&sa, &sb, &ss, &sb}) {
+    sequence->draw(*s, image);
+    CHECK(image == alone(*s));
+  }
+  CHECK(alone(sa) != alone(sb));
+  CHECK(alone(sb) != alone(ss));
 }
 
 TEST_CASE("the backend says what draws") {

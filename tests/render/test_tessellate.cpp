@@ -131,3 +131,41 @@ TEST_CASE("the draw list carries the scene's size and background") {
   CHECK(list.background == Rgba{1, 2, 3, 255});
   CHECK(list.triangles.empty());
 }
+
+TEST_CASE("world items are cut to the scene's world clip, pixel items are not") {
+  Scene s;
+  s.width = s.height = 100;
+  s.view = View::stretch({0, 0, 100, 100}, {0, 0, 100, 100});  // world = px, y flipped
+  s.world_clip = Rect{20, 30, 70, 80};
+  // A world square over px (10..60, 10..60): 40 x 30 px of it lies inside the clip.
+  s.add(Fill{{{10, 40}, {60, 40}, {60, 90}, {10, 90}}, {9, 9, 9, 255}}, Space::World);
+  const DrawList cut = tessellate(s);
+  CHECK(listArea(cut) == Approx(40.0 * 30.0));
+  for (const Vertex& v : cut.triangles) {
+    CHECK(v.x >= 20.0f - 1e-4f);
+    CHECK(v.x <= 70.0f + 1e-4f);
+    CHECK(v.y >= 30.0f - 1e-4f);
+    CHECK(v.y <= 80.0f + 1e-4f);
+  }
+  s.add(Text{{5, 5}, "label", {}}, Space::World);  // world text outside the clip: all cut away
+  CHECK(tessellate(s).triangles.size() == cut.triangles.size());
+  s.items.clear();
+  s.add(Fill{{{10, 10}, {60, 10}, {60, 60}, {10, 60}}, {}}, Space::Pixel);
+  CHECK(listArea(tessellate(s)) == Approx(50.0 * 50.0));
+}
+
+TEST_CASE("a range of items tessellates only those items") {
+  Scene s;
+  s.width = s.height = 100;
+  for (int i = 0; i < 3; ++i) {
+    const double x = 10.0 * i;
+    s.add(Fill{{{x, 0}, {x + 5, 0}, {x, 5}}, {}}, Space::Pixel);
+  }
+  DrawList list;
+  tessellate(s, list, 1, 2);
+  REQUIRE(list.triangles.size() == 3);
+  CHECK(list.triangles[0].x == Approx(10.0f));
+  tessellate(s, list, 2);
+  REQUIRE(list.triangles.size() == 3);
+  CHECK(list.triangles[0].x == Approx(20.0f));
+}

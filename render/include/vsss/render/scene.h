@@ -38,6 +38,7 @@ struct Rect {
   double width() const { return x1 - x0; }
   double height() const { return y1 - y0; }
   bool contains(Vec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
+  bool operator==(const Rect&) const = default;
 };
 
 // World to pixel: px = origin_x + scale_x * x, py = origin_y - scale_y * y. World y points up,
@@ -57,6 +58,7 @@ struct View {
   static View fit(const Rect& world, const Rect& pixels);
   // Maps `world` exactly onto `pixels`, with independent x and y scales (plots).
   static View stretch(const Rect& world, const Rect& pixels);
+  bool operator==(const View&) const = default;
 };
 
 // Coordinates of an item: through the scene's view, or directly in pixels (headers, captions).
@@ -66,6 +68,7 @@ enum class Space : std::uint8_t { World, Pixel };
 struct Fill {
   std::vector<Vec2> points;
   Rgba colour;
+  bool operator==(const Fill&) const = default;
 };
 
 // A line through `points`; `width`, `dash` and `gap` are in px whatever the space.
@@ -76,6 +79,7 @@ struct Stroke {
   bool closed = false;
   double dash = 0.0;  // px of ink per dash; 0 draws a solid line
   double gap = 0.0;   // px between dashes
+  bool operator==(const Stroke&) const = default;
 };
 
 // A disc, or a ring when `width` > 0. The radius is in the item's units, the ring width in px.
@@ -84,6 +88,7 @@ struct Circle {
   double radius = 0.0;
   Rgba colour;
   double width = 0.0;  // px; 0 fills the disc
+  bool operator==(const Circle&) const = default;
 };
 
 enum class Align : std::uint8_t { Start, Centre, End };
@@ -98,6 +103,7 @@ struct Text {
   Align horizontal = Align::Start;  // Start: the anchor is the left edge
   Align vertical = Align::Start;    // Start: the anchor is the top of the capitals
   std::optional<Rgba> box;          // a backdrop behind the text, for readability
+  bool operator==(const Text&) const = default;
 };
 
 using Shape = std::variant<Fill, Stroke, Circle, Text>;
@@ -106,6 +112,7 @@ struct Item {
   Shape shape;
   Space space = Space::World;
   std::string tag;  // what it depicts, e.g. "ball" or "robot blue 2"; for tests and tools
+  bool operator==(const Item&) const = default;
 };
 
 struct Scene {
@@ -114,6 +121,12 @@ struct Scene {
   Rgba background;
   View view;
   std::vector<Item> items;  // painter's order: later items cover earlier ones
+  // Items [0, backdrop) are the part of the picture that consecutive frames share (a frame's
+  // field, bands and legend). A backend may keep their pixels from an earlier draw whose size,
+  // background, view, clip and backdrop items were the same: the picture is identical.
+  std::size_t backdrop = 0;
+  // px: World-space items are cut to this box (a frame's field view between its bands).
+  std::optional<Rect> world_clip;
 
   void add(Shape shape, Space space, std::string tag = {}) {
     items.push_back({std::move(shape), space, std::move(tag)});

@@ -24,9 +24,12 @@ struct DrawList {
 };
 
 // Tessellates every item; items with non-finite or absurdly large coordinates are skipped.
+// World-space items are cut to the scene's world_clip when it has one.
 DrawList tessellate(const Scene& scene);
-// The same into `list`, keeping its memory (backends call this once per frame).
-void tessellate(const Scene& scene, DrawList& list);
+// Items [first, last) into `list`, keeping its memory (backends call this once per frame: the
+// backdrop, when they draw it, and the rest).
+void tessellate(const Scene& scene, DrawList& list, std::size_t first = 0,
+                std::size_t last = static_cast<std::size_t>(-1));
 
 // Splits a simple polygon (either winding, repeated and collinear points allowed) into
 // triangles by ear clipping. A self-intersecting polygon still yields triangles (a fan for the
