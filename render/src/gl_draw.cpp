@@ -108,7 +108,7 @@ void GlCanvas::resize(int width, int height) {
   check("framebuffer set-up");
   width_ = width;
   height_ = height;
-  kept_valid_ = false;
+  kept_.items.clear();  // the kept backdrop had the old size
 }
 
 void GlCanvas::bind(const Target& target) const {
@@ -128,21 +128,20 @@ void GlCanvas::drawItems(const Scene& scene, std::size_t first, std::size_t last
   drawTriangles(list_);
 }
 
-bool GlCanvas::sameBackdrop(const Scene& scene) const {
-  if (!kept_valid_ || kept_.width != scene.width || kept_.height != scene.height ||
-      !(kept_.background == scene.background) || !(kept_.view == scene.view) ||
-      kept_.world_clip != scene.world_clip || kept_.items.size() != scene.backdrop) {
-    return false;
-  }
-  return std::equal(kept_.items.begin(), kept_.items.end(), scene.items.begin());
+bool GlCanvas::keeps(const Scene& scene, std::size_t backdrop) const {
+  // kept_ has the canvas's size (resize empties it); an empty kept_ holds nothing.
+  return !kept_.items.empty() && kept_.items.size() == backdrop &&
+         kept_.background == scene.background && kept_.view == scene.view &&
+         kept_.world_clip == scene.world_clip &&
+         std::equal(kept_.items.begin(), kept_.items.end(), scene.items.begin());
 }
 
 void GlCanvas::draw(const Scene& scene, Image& image) {
   resize(scene.width, scene.height);
   const std::size_t backdrop = std::min(scene.backdrop, scene.items.size());
   if (can_copy_ && backdrop > 0) {
-    if (!sameBackdrop(scene)) {
-      kept_valid_ = false;
+    if (!keeps(scene, backdrop)) {
+      kept_.items.clear();  // until the new backdrop is drawn
       bind(backdrop_);
       clear(scene.background);
       drawItems(scene, 0, backdrop);
@@ -151,7 +150,6 @@ void GlCanvas::draw(const Scene& scene, Image& image) {
                     {},          backdrop,     scene.world_clip};
       kept_.items.assign(scene.items.begin(),
                          scene.items.begin() + static_cast<std::ptrdiff_t>(backdrop));
-      kept_valid_ = true;
     }
     bind(frame_);
     glCopyImageSubData(backdrop_.texture, GL_TEXTURE_2D, 0, 0, 0, 0, frame_.texture, GL_TEXTURE_2D,

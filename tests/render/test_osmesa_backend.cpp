@@ -144,6 +144,20 @@ TEST_CASE("frames that share a backdrop draw as if each were drawn alone") {
   CHECK(alone(sb) != alone(ss));
 }
 
+TEST_CASE("a backdrop count beyond the items draws every item, after a longer backdrop too") {
+  Scene s;
+  s.width = s.height = 20;
+  for (int i = 0; i < 3; ++i) {
+    s.add(Fill{{{0, 0}, {20, 0}, {20, 20}, {0, 20}}, {static_cast<std::uint8_t>(80 * i), 0, 0}},
+          Space::Pixel);
+  }
+  s.backdrop = 3;
+  auto b = makeOsmesaBackend();
+  CHECK(b->draw(s).at(10, 10) == Rgba{160, 0, 0, 255});
+  s.items.resize(2);  // the count now exceeds the items, and the kept backdrop is longer
+  CHECK(b->draw(s).at(10, 10) == Rgba{80, 0, 0, 255});
+}
+
 TEST_CASE("the backend says what draws") {
   auto b = makeBackend();
   CHECK(b->name().rfind("osmesa", 0) == 0);
