@@ -1,9 +1,9 @@
 // bench_render: frames per second of the off-screen renderer at 800x700 with every overlay on,
-// for each step of drawing (scene building, tessellation, OSMesa/llvmpipe), with the frame's
-// backdrop kept from the last frame (a window of frames) and redrawn, and for drawing plus
-// PNG encoding (our encoder over zlib) at several zlib levels and row filters. The project's
-// default (PngOptions{}) is zlib level 1 with the Up filter.
-// Usage: bench_render [frames per measurement, default 200] [output PNG, default /tmp/...]
+// for each step of drawing (scene building, tessellation, our raster backend and OSMesa/llvmpipe),
+// with the frame's backdrop kept from the last frame (a window of frames) and redrawn, and for
+// drawing plus PNG encoding (our encoder over zlib) at several zlib levels and row filters. The
+// project's default (PngOptions{}) is zlib level 1 with the Up filter. Usage: bench_render [frames
+// per measurement, default 200] [output PNG, default /tmp/...]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -71,14 +71,18 @@ int main(int argc, char** argv) {
   const std::string png =
       argc > 2 ? argv[2]
                : (std::filesystem::temp_directory_path() / "bench_render_frame.png").string();
-  const auto backend = makeBackend();
+  const auto backend = makeBackend();  // the raster backend, which the tools use
+  const auto osmesa = makeOsmesaBackend();
   FrameOptions options;  // 800 x 700
   options.overlays = Overlays::all();
   const vsss::sim::FieldModel field;
 
-  (void)backend->draw(buildFrameScene(busyFrame(0), field, options));  // warm up llvmpipe's JIT
-  std::printf("backend: %s\nframe: %dx%d, all overlays; best of %d rounds of %d frames\n\n",
-              backend->name().c_str(), options.width, options.height, kRounds, frames);
+  (void)osmesa->draw(buildFrameScene(busyFrame(0), field, options));  // warm up llvmpipe's JIT
+  std::printf(
+      "backends: %s; %s\nframe: %dx%d, all overlays; best of %d rounds of %d frames\n"
+      "(PNG lines: the raster backend)\n\n",
+      backend->name().c_str(), osmesa->name().c_str(), options.width, options.height, kRounds,
+      frames);
 
   std::vector<FrameInput> inputs;  // made beforehand: their cost is not the renderer's
   for (int k = 0; k < frames; ++k) inputs.push_back(busyFrame(k));
@@ -87,30 +91,34 @@ int main(int argc, char** argv) {
 
   const double build =
       bestFps(frames, [&](int k) { (void)buildFrameScene(inputs[k], field, options); });
-  std::printf("%-44s %8.0f frames/s  (%.1f us/frame, %zu items)\n", "scene building", build,
+  std::printf("%-50s %8.0f frames/s  (%.1f us/frame, %zu items)\n", "scene building", build,
               1e6 / build, sample.items.size());
   DrawList list;
   const double tess = bestFps(frames, [&](int) { tessellate(sample, list); });
-  std::printf("%-44s %8.0f frames/s  (%.1f us/frame, %zu triangles)\n", "tessellation", tess,
+  std::printf("%-50s %8.0f frames/s  (%.1f us/frame, %zu triangles)\n", "tessellation", tess,
               1e6 / tess, triangles);
-  // What the tools do: one image reused for every frame of a window.
-  Image image;
-  const double draw = bestFps(
-      frames, [&](int k) { backend->draw(buildFrameScene(inputs[k], field, options), image); });
-  std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "drawing (scene + tessellation + GL)",
-              draw, 1e3 / draw);
   // The first frame of a window, or a window whose field changes every frame: the goals' tints
   // follow the ends, so alternating ends gives every frame a backdrop the last one lacked.
   std::vector<FrameInput> swapping = inputs;
   for (int k = 1; k < frames; k += 2) swapping[k].snapshot.world.left_team = Team::Yellow;
-  const double cold = bestFps(
-      frames, [&](int k) { backend->draw(buildFrameScene(swapping[k], field, options), image); });
-  std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "drawing, the backdrop redrawn each frame",
-              cold, 1e3 / cold);
-  const double fresh = bestFps(
-      frames, [&](int k) { (void)backend->draw(buildFrameScene(inputs[k], field, options)); });
-  std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "drawing into a new image each frame",
-              fresh, 1e3 / fresh);
+  Image image;
+  for (Backend* b : {backend.get(), osmesa.get()}) {
+    const std::string kind = b == backend.get() ? "raster" : "osmesa";
+    auto line = [&](const std::string& what, double fps) {
+      std::printf("%-50s %8.1f frames/s  (%.2f ms/frame)\n", (kind + ": " + what).c_str(), fps,
+                  1e3 / fps);
+    };
+    // What the tools do: one image reused for every frame of a window.
+    line("drawing (scene + tessellation + pixels)", bestFps(frames, [&](int k) {
+           b->draw(buildFrameScene(inputs[k], field, options), image);
+         }));
+    line("drawing, the backdrop redrawn each frame", bestFps(frames, [&](int k) {
+           b->draw(buildFrameScene(swapping[k], field, options), image);
+         }));
+    line("drawing into a new image each frame", bestFps(frames, [&](int k) {
+           (void)b->draw(buildFrameScene(inputs[k], field, options));
+         }));
+  }
   auto filterName = [](PngFilter f) {
     switch (f) {
       case PngFilter::None:
@@ -137,11 +145,11 @@ int main(int argc, char** argv) {
                             png_options.filter == PngOptions{}.filter;
     std::snprintf(label, sizeof label, "drawing + PNG, zlib %d, %s%s", png_options.compression,
                   filterName(png_options.filter), is_default ? " (default)" : "");
-    std::printf("%-44s %8.1f frames/s  (%.2f ms/frame, %.0f KiB/frame)\n", label, both, 1e3 / both,
+    std::printf("%-50s %8.1f frames/s  (%.2f ms/frame, %.0f KiB/frame)\n", label, both, 1e3 / both,
                 static_cast<double>(std::filesystem::file_size(png)) / 1024);
   }
   const double encode = bestFps(frames, [&](int) { (void)encodePng(image); });
-  std::printf("%-44s %8.1f frames/s  (%.2f ms/frame)\n", "PNG encoding alone (default)", encode,
+  std::printf("%-50s %8.1f frames/s  (%.2f ms/frame)\n", "PNG encoding alone (default)", encode,
               1e3 / encode);
   std::filesystem::remove(png);
   return 0;

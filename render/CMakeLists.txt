@@ -13,6 +13,8 @@ vsss_library(vsss_render
     src/histogram.cpp
     src/image.cpp
     src/osmesa_backend.cpp
+    src/raster.cpp
+    src/raster_backend.cpp
     src/scene.cpp
     src/tessellate.cpp
     src/text.cpp

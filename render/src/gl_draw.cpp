@@ -108,7 +108,7 @@ void GlCanvas::resize(int width, int height) {
   check("framebuffer set-up");
   width_ = width;
   height_ = height;
-  kept_.items.clear();  // the kept backdrop had the old size
+  kept_.forget();  // the kept backdrop had the old size
 }
 
 void GlCanvas::bind(const Target& target) const {
@@ -128,28 +128,17 @@ void GlCanvas::drawItems(const Scene& scene, std::size_t first, std::size_t last
   drawTriangles(list_);
 }
 
-bool GlCanvas::keeps(const Scene& scene, std::size_t backdrop) const {
-  // kept_ has the canvas's size (resize empties it); an empty kept_ holds nothing.
-  return !kept_.items.empty() && kept_.items.size() == backdrop &&
-         kept_.background == scene.background && kept_.view == scene.view &&
-         kept_.world_clip == scene.world_clip &&
-         std::equal(kept_.items.begin(), kept_.items.end(), scene.items.begin());
-}
-
 void GlCanvas::draw(const Scene& scene, Image& image) {
   resize(scene.width, scene.height);
-  const std::size_t backdrop = std::min(scene.backdrop, scene.items.size());
+  const std::size_t backdrop = backdropOf(scene);
   if (can_copy_ && backdrop > 0) {
-    if (!keeps(scene, backdrop)) {
-      kept_.items.clear();  // until the new backdrop is drawn
+    if (!kept_.holds(scene)) {
+      kept_.forget();  // until the new backdrop is drawn
       bind(backdrop_);
       clear(scene.background);
       drawItems(scene, 0, backdrop);
       check("drawing the backdrop");
-      kept_ = Scene{scene.width, scene.height, scene.background, scene.view,
-                    {},          backdrop,     scene.world_clip};
-      kept_.items.assign(scene.items.begin(),
-                         scene.items.begin() + static_cast<std::ptrdiff_t>(backdrop));
+      kept_.keep(scene);
     }
     bind(frame_);
     glCopyImageSubData(backdrop_.texture, GL_TEXTURE_2D, 0, 0, 0, 0, frame_.texture, GL_TEXTURE_2D,

@@ -5,6 +5,7 @@
 // Shared by the GL backends.
 #include <cstdint>
 
+#include "kept_backdrop.h"
 #include "vsss/render/image.h"
 #include "vsss/render/scene.h"
 #include "vsss/render/tessellate.h"
@@ -27,16 +28,14 @@ class GlCanvas {
   void resize(int width, int height);
   void bind(const Target& target) const;
   void drawItems(const Scene& scene, std::size_t first, std::size_t last);
-  // Whether backdrop_ holds the first `backdrop` items of `scene`, drawn as it would draw them.
-  bool keeps(const Scene& scene, std::size_t backdrop) const;
 
   int width_ = 0;
   int height_ = 0;
   bool can_copy_ = false;  // ARB_copy_image: the backdrop can be copied, so it is kept
   Target frame_;
   Target backdrop_;
-  Scene kept_;     // the scene whose backdrop backdrop_ holds (its items: the backdrop only)
-  DrawList list_;  // reused: its vertex array keeps its capacity from frame to frame
+  KeptBackdrop kept_;  // what backdrop_ holds
+  DrawList list_;      // reused: its vertex array keeps its capacity from frame to frame
 };
 
 }  // namespace vsss::render::detail

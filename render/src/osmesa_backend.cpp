@@ -37,12 +37,7 @@ class OsmesaBackend final : public Backend {
 
   using Backend::draw;
   void draw(const Scene& scene, Image& image) override {
-    if (scene.width < 1 || scene.height < 1 || scene.width > kMaxImageSide ||
-        scene.height > kMaxImageSide) {
-      throw std::invalid_argument("image size " + std::to_string(scene.width) + "x" +
-                                  std::to_string(scene.height) + " is outside 1.." +
-                                  std::to_string(kMaxImageSide) + " px per side");
-    }
+    detail::checkDrawable(scene);
     if (!OSMesaMakeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
       throw BackendError("OSMesa could not make its context current");
     }
@@ -68,10 +63,6 @@ class OsmesaBackend final : public Backend {
 
 std::unique_ptr<Backend> makeOsmesaBackend() {
   return std::make_unique<OsmesaBackend>();
-}
-
-std::unique_ptr<Backend> makeBackend() {
-  return makeOsmesaBackend();
 }
 
 }  // namespace vsss::render

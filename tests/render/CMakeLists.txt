@@ -5,7 +5,8 @@ vsss_test(test_render LABEL render
     test_frame_scene.cpp
     test_histogram.cpp
     test_image.cpp
-    test_osmesa_backend.cpp
+    test_backends.cpp
+    test_raster.cpp
     test_scene.cpp
     test_tessellate.cpp
     test_text.cpp

@@ -1,7 +1,8 @@
 #pragma once
-// Drawing a Scene into pixels. The interface is the swap point between GL providers: OSMesa
-// (llvmpipe, no display or GPU needed) today; Mesa 25.1 removed OSMesa, so an EGL surfaceless
-// backend will implement the same interface (see docs/RENDER.md).
+// Drawing a Scene into pixels. Two backends draw the same triangles (tessellate.h): our own
+// scanline rasterizer, which the tools use, and OSMesa (GL through llvmpipe), the independent
+// reference the tests compare it with. Mesa 25.1 removed OSMesa; docs/RENDER.md says how an EGL
+// backend would replace it.
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -39,7 +40,12 @@ class Backend {
 // the calling thread for each draw. Throws BackendError when OSMesa cannot create a context.
 std::unique_ptr<Backend> makeOsmesaBackend();
 
-// The backend the tools use (OSMesa today).
+// Our scanline rasterizer: no GL, integer arithmetic after snapping vertices to 1/256 px, so the
+// same scene gives the same pixels on any machine. Several times faster than OSMesa for these
+// flat 2D scenes (bench_render). One backend per thread.
+std::unique_ptr<Backend> makeRasterBackend();
+
+// The backend the tools use: the raster backend.
 std::unique_ptr<Backend> makeBackend();
 
 }  // namespace vsss::render

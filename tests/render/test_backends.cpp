@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -26,9 +28,13 @@ Vec2 onBody(const FrameInput& in, Team t, int id) {
   return pose.position + vsss::sim::rotate({q, q}, pose.heading);
 }
 
-Backend& backend() {
-  static const auto b = makeOsmesaBackend();
-  return *b;
+// Each test runs once per backend: the raster backend, which the tools use, and OSMesa.
+std::unique_ptr<Backend> make(const std::string& kind) {
+  return kind == "osmesa" ? makeOsmesaBackend() : makeRasterBackend();
+}
+
+std::string kind() {
+  return GENERATE(as<std::string>{}, "raster", "osmesa");
 }
 
 }  // namespace
@@ -39,7 +45,9 @@ TEST_CASE(
   const FrameInput in = test::sampleFrame();
   const FrameOptions options;
   const Scene scene = buildFrameScene(in, {}, options);
-  const Image image = backend().draw(scene);
+  const std::string k = kind();
+  INFO(k);
+  const Image image = make(k)->draw(scene);
   const View& v = scene.view;
 
   CHECK(pixelAt(image, v, in.snapshot.world.ball.position) == palette::kBall);
@@ -59,12 +67,15 @@ TEST_CASE(
 }
 
 TEST_CASE("the image has the scene's size, for any size the backend accepts") {
+  const std::string k = kind();
+  INFO(k);
+  const auto b = make(k);
   for (auto [w, h] : {std::pair{800, 700}, std::pair{1, 1}, std::pair{333, 97}}) {
     Scene s;
     s.width = w;
     s.height = h;
     s.background = {10, 20, 30, 255};
-    const Image image = backend().draw(s);
+    const Image image = b->draw(s);
     CHECK(image.width == w);
     CHECK(image.height == h);
     CHECK(image.rgba.size() == static_cast<std::size_t>(w) * h * 4);
@@ -73,11 +84,14 @@ TEST_CASE("the image has the scene's size, for any size the backend accepts") {
 }
 
 TEST_CASE("sizes outside 1..8192 px are rejected as bad input") {
+  const std::string k = kind();
+  INFO(k);
+  const auto b = make(k);
   for (auto [w, h] : {std::pair{0, 10}, std::pair{10, -1}, std::pair{8193, 10}}) {
     Scene s;
     s.width = w;
     s.height = h;
-    CHECK_THROWS_AS(backend().draw(s), std::invalid_argument);
+    CHECK_THROWS_AS(b->draw(s), std::invalid_argument);
   }
 }
 
@@ -86,7 +100,9 @@ TEST_CASE("row 0 of the image is the top of the picture") {
   s.width = 40;
   s.height = 30;
   s.add(Fill{{{0, 0}, {40, 0}, {40, 10}, {0, 10}}, {255, 0, 0}}, Space::Pixel);
-  const Image image = backend().draw(s);
+  const std::string k = kind();
+  INFO(k);
+  const Image image = make(k)->draw(s);
   CHECK(image.at(20, 5) == Rgba{255, 0, 0, 255});
   CHECK(image.at(20, 25) == Rgba{0, 0, 0, 255});
 }
@@ -96,7 +112,9 @@ TEST_CASE("translucent items blend over what is below and the image stays opaque
   s.width = s.height = 20;
   s.background = {0, 0, 200, 255};
   s.add(Fill{{{0, 0}, {20, 0}, {20, 20}, {0, 20}}, {200, 0, 0, 128}}, Space::Pixel);
-  const Rgba p = backend().draw(s).at(10, 10);
+  const std::string k = kind();
+  INFO(k);
+  const Rgba p = make(k)->draw(s).at(10, 10);
   CHECK(std::abs(p.r - 100) <= 1);
   CHECK(std::abs(p.b - 100) <= 1);
   CHECK(p.a == 255);
@@ -108,13 +126,16 @@ TEST_CASE("the same scene gives the same pixels, across backends and sizes in be
   FrameInput in = test::sampleFrame();
   in.trails.ball = {{0.0, 0.0}, {0.1, 0.1}, {0.3, 0.2}};
   const Scene scene = buildFrameScene(in, {}, o);
-  const Image first = backend().draw(scene);
+  const std::string k = kind();
+  INFO(k);
+  const auto b = make(k);
+  const Image first = b->draw(scene);
   Scene other;
   other.width = 123;
   other.height = 45;
-  (void)backend().draw(other);
-  CHECK(backend().draw(scene) == first);
-  CHECK(makeOsmesaBackend()->draw(scene) == first);
+  (void)b->draw(other);
+  CHECK(b->draw(scene) == first);
+  CHECK(make(k)->draw(scene) == first);
 }
 
 TEST_CASE("frames that share a backdrop draw as if each were drawn alone") {
@@ -133,8 +154,10 @@ TEST_CASE("frames that share a backdrop draw as if each were drawn alone") {
   REQUIRE(sa.backdrop > 0);
   REQUIRE(std::equal(sa.items.begin(), sa.items.begin() + static_cast<std::ptrdiff_t>(sa.backdrop),
                      sb.items.begin()));
-  auto alone = [](const Scene& s) { return makeOsmesaBackend()->draw(s); };
-  auto sequence = makeOsmesaBackend();
+  const std::string k = kind();
+  INFO(k);
+  auto alone = [&](const Scene& s) { return make(k)->draw(s); };
+  auto sequence = make(k);
   Image image;
   for (const Scene* s : {&sa, &sb, &ss, &sb}) {
     sequence->draw(*s, image);
@@ -152,17 +175,20 @@ TEST_CASE("a backdrop count beyond the items draws every item, after a longer ba
           Space::Pixel);
   }
   s.backdrop = 3;
-  auto b = makeOsmesaBackend();
+  const std::string k = kind();
+  INFO(k);
+  auto b = make(k);
   CHECK(b->draw(s).at(10, 10) == Rgba{160, 0, 0, 255});
   s.items.resize(2);  // the count now exceeds the items, and the kept backdrop is longer
   CHECK(b->draw(s).at(10, 10) == Rgba{80, 0, 0, 255});
 }
 
-TEST_CASE("the backend says what draws") {
-  auto b = makeBackend();
-  CHECK(b->name().rfind("osmesa", 0) == 0);
+TEST_CASE("the tools draw with the raster backend, and each backend says what draws") {
+  CHECK(makeBackend()->name().rfind("raster", 0) == 0);
+  auto b = makeOsmesaBackend();
   Scene s;
   s.width = s.height = 4;
   (void)b->draw(s);
+  CHECK(b->name().rfind("osmesa: ", 0) == 0);
   CHECK(b->name().size() > std::string("osmesa: ").size());
 }

@@ -1,0 +1,230 @@
+#include "raster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace vsss::render::detail {
+
+namespace {
+
+using std::int64_t;
+
+constexpr int kSubpixelBits = 8;  // vertices snap to 1/256 px, as llvmpipe's do
+constexpr int64_t kOne = int64_t{1} << kSubpixelBits;
+constexpr int64_t kHalf = kOne / 2;
+constexpr float kMaxCoordinate = 2097152.0f;  // 2^21 px: every product below fits in 62 bits
+
+struct Point {
+  int64_t x, y;  // 1/256 px
+};
+
+bool snap(const Vertex& v, Point& p) {
+  if (!(std::abs(v.x) <= kMaxCoordinate) || !(std::abs(v.y) <= kMaxCoordinate)) return false;
+  // To the nearest 1/256 px, halves away from zero (exact: a float times 256 fits a double).
+  auto fixed = [](float c) {
+    const double s = static_cast<double>(c) * kOne;
+    return static_cast<int64_t>(s < 0 ? s - 0.5 : s + 0.5);
+  };
+  p = {fixed(v.x), fixed(v.y)};
+  return true;
+}
+
+int64_t floorDiv(int64_t a, int64_t b) {  // b > 0
+  const int64_t q = a / b;
+  return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+// One edge of a triangle whose doubled signed area (below) is positive, walked down its rows.
+// At the centre of column i on the current row the edge function is E(i) = a * i + b (the
+// doubled area of the edge and the centre); the centre is inside the edge when E > 0, or E = 0
+// on a left edge (going up the picture) or a top edge (horizontal, going right): the tie rule
+// that gives a pixel centre on an edge shared by two triangles to exactly one of them.
+struct Edge {
+  int64_t a = 0;       // E per column: -dy
+  int64_t b = 0;       // E at column 0 of the current row, less 1 unless the tie is inside
+  int64_t step = 0;    // E per row: dx
+  int64_t column = 0;  // a > 0: the first column inside; a < 0: the last one
+  int64_t value = 0;   // a * column + b, in [0, |a|) when a != 0
+  int64_t shift = 0;   // per row: column moves by shift, value by remainder (then maybe 1 more)
+  int64_t remainder = 0;
+
+  Edge(Point from, Point to, int64_t row) {
+    const int64_t dx = to.x - from.x, dy = to.y - from.y;
+    const bool inclusive = dy < 0 || (dy == 0 && dx > 0);
+    a = -dy * kOne;
+    step = dx * kOne;
+    b = (row * kOne + kHalf - from.y) * dx - (kHalf - from.x) * dy - (inclusive ? 0 : 1);
+    if (a == 0) return;
+    const int64_t m = a > 0 ? a : -a;
+    column = a > 0 ? -floorDiv(b, m) : floorDiv(b, m);  // ceil(-b / a), floor(b / -a)
+    value = a * column + b;
+    // step = q * m + remainder with 0 <= remainder < m; the column moves by -q (a > 0) or q.
+    const int64_t q = floorDiv(step, m);
+    remainder = step - q * m;
+    shift = a > 0 ? -q : q;
+  }
+  void nextRow() {
+    b += step;
+    if (a == 0) return;
+    const int64_t m = a > 0 ? a : -a;
+    column += shift;
+    value += remainder;
+    if (value >= m) {  // one more column is inside
+      column += a > 0 ? -1 : 1;
+      value -= m;
+    }
+  }
+  // Narrows the columns [lo, hi] to those inside this edge on the current row.
+  void clip(int64_t& lo, int64_t& hi) const {
+    if (a > 0) {
+      lo = std::max(lo, column);
+    } else if (a < 0) {
+      hi = std::min(hi, column);
+    } else if (b < 0) {
+      hi = lo - 1;
+    }
+  }
+};
+
+// x * y / 255 rounded to nearest, exactly, for x, y in 0..255.
+int mul255(int x, int y) {
+  const int t = x * y + 128;
+  return (t + (t >> 8)) >> 8;
+}
+
+// n copies of the 4-byte pixel `word` from p: one pixel, then doubling copies.
+void fillPixels(std::uint8_t* p, std::size_t n, std::uint32_t word) {
+  std::memcpy(p, &word, 4);
+  for (std::size_t done = 1; done < n;) {
+    const std::size_t more = std::min(done, n - done);
+    std::memcpy(p + 4 * done, p, 4 * more);
+    done += more;
+  }
+}
+
+// A triangle's colour, ready to write: opaque colours replace pixels, translucent ones blend
+// "over" them: channel = c * a / 255 + channel * (255 - a) / 255 (alpha: a + alpha * (255 - a)
+// / 255), each product rounded to nearest as llvmpipe rounds its 8-bit products.
+struct Paint {
+  explicit Paint(Rgba c) : opaque(c.a == 255), keep(255u - c.a) {
+    const int a = c.a;
+    const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(opaque ? c.r : mul255(c.r, a)),
+                                   static_cast<std::uint8_t>(opaque ? c.g : mul255(c.g, a)),
+                                   static_cast<std::uint8_t>(opaque ? c.b : mul255(c.b, a)), c.a};
+    std::memcpy(&word, bytes, 4);  // in the pixels' own byte order, whatever the machine's
+  }
+  bool opaque;
+  std::uint32_t keep;  // 255 - alpha
+  std::uint32_t word;  // the colour (premultiplied by its alpha when translucent)
+};
+
+// n pixels from p painted with `paint`. Blending takes two channels at a time in the 16-bit
+// halves of a 32-bit word: a product and its rounding stay below 2^16, and the two rounded terms
+// of a channel add up to at most 255, so no half overflows into the next.
+void fillSpan(std::uint8_t* p, std::size_t n, const Paint& paint) {
+  if (paint.opaque) {
+    fillPixels(p, n, paint.word);
+    return;
+  }
+  constexpr std::uint32_t kLow = 0x00FF00FF, kRound = 0x00800080;
+  for (std::size_t i = 0; i < n; ++i, p += 4) {
+    std::uint32_t pixel;
+    std::memcpy(&pixel, p, 4);
+    std::uint32_t even = (pixel & kLow) * paint.keep + kRound;        // bytes 0 and 2
+    std::uint32_t odd = ((pixel >> 8) & kLow) * paint.keep + kRound;  // bytes 1 and 3
+    even = ((even + ((even >> 8) & kLow)) >> 8) & kLow;
+    odd = (odd + ((odd >> 8) & kLow)) & ~kLow;
+    pixel = (even | odd) + paint.word;
+    std::memcpy(p, &pixel, 4);
+  }
+}
+
+std::uint8_t* pixel(Image& image, int64_t column, int64_t row) {
+  return image.rgba.data() +
+         (static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) +
+          static_cast<std::size_t>(column)) *
+             4;
+}
+
+// The first column (or row) whose centre is at or after fixed-point coordinate c.
+int64_t firstCentreFrom(int64_t c) {
+  return -floorDiv(kHalf - c, kOne);
+}
+
+void drawTriangle(const Vertex* v, Image& image) {
+  if (v[2].colour.a == 0) return;
+  Point p[3];
+  for (int k = 0; k < 3; ++k) {
+    if (!snap(v[k], p[k])) return;
+  }
+  // Twice the signed area (positive: clockwise on the picture, whose y points down).
+  const int64_t area =
+      (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
+  if (area == 0) return;
+  if (area < 0) std::swap(p[1], p[2]);
+  const auto [ymin, ymax] = std::minmax({p[0].y, p[1].y, p[2].y});
+  const auto [xmin, xmax] = std::minmax({p[0].x, p[1].x, p[2].x});
+  // Rows and columns whose centres lie in the bounding box, cut to the image.
+  const int64_t row0 = std::max<int64_t>(0, firstCentreFrom(ymin));
+  const int64_t row1 = std::min<int64_t>(image.height - 1, floorDiv(ymax - kHalf, kOne));
+  const int64_t col0 = std::max<int64_t>(0, firstCentreFrom(xmin));
+  const int64_t col1 = std::min<int64_t>(image.width - 1, floorDiv(xmax - kHalf, kOne));
+  if (row0 > row1 || col0 > col1) return;
+  Edge edges[3] = {{p[0], p[1], row0}, {p[1], p[2], row0}, {p[2], p[0], row0}};
+  const Paint paint(v[2].colour);
+  for (int64_t j = row0; j <= row1; ++j) {
+    int64_t lo = col0, hi = col1;
+    for (Edge& e : edges) e.clip(lo, hi);
+    if (lo <= hi) fillSpan(pixel(image, lo, j), static_cast<std::size_t>(hi - lo + 1), paint);
+    for (Edge& e : edges) e.nextRow();
+  }
+}
+
+// Draws the triangle pair (a, b, c), (a, c, d) as one rectangle when it is an axis-aligned one of
+// one colour, as the tessellator emits rectangles and text glyphs, and says whether it did. The
+// pixels are those the two triangles cover: centres in [left, right) x [top, bottom).
+bool drawRectangle(const Vertex* v, Image& image) {
+  auto same = [](const Vertex& p, const Vertex& q) { return p.x == q.x && p.y == q.y; };
+  const Vertex &a = v[0], &b = v[1], &c = v[2], &d = v[5];
+  if (!same(v[3], a) || !same(v[4], c) || !(v[2].colour == v[5].colour)) return false;
+  const bool upright = a.x == b.x && b.y == c.y && c.x == d.x && d.y == a.y;
+  const bool lying = a.y == b.y && b.x == c.x && c.y == d.y && d.x == a.x;
+  if (!upright && !lying) return false;
+  Point p, q;
+  if (!snap(a, p) || !snap(c, q)) return false;
+  if (p.x == q.x || p.y == q.y || c.colour.a == 0) return true;  // nothing to draw
+  const int64_t col0 = std::max<int64_t>(0, firstCentreFrom(std::min(p.x, q.x)));
+  const int64_t col1 = std::min<int64_t>(image.width, firstCentreFrom(std::max(p.x, q.x)));
+  const int64_t row0 = std::max<int64_t>(0, firstCentreFrom(std::min(p.y, q.y)));
+  const int64_t row1 = std::min<int64_t>(image.height, firstCentreFrom(std::max(p.y, q.y)));
+  const Paint paint(c.colour);
+  for (int64_t j = row0; j < row1 && col0 < col1; ++j) {
+    fillSpan(pixel(image, col0, j), static_cast<std::size_t>(col1 - col0), paint);
+  }
+  return true;
+}
+
+}  // namespace
+
+void clearImage(Image& image, Rgba colour) {
+  const std::uint8_t bytes[4] = {colour.r, colour.g, colour.b, colour.a};
+  std::uint32_t word;
+  std::memcpy(&word, bytes, 4);
+  if (!image.rgba.empty()) fillPixels(image.rgba.data(), image.rgba.size() / 4, word);
+}
+
+void drawTriangles(const std::vector<Vertex>& triangles, Image& image) {
+  const std::size_t n = triangles.size() - triangles.size() % 3;
+  for (std::size_t i = 0; i < n;) {
+    if (i + 6 <= n && drawRectangle(&triangles[i], image)) {
+      i += 6;
+    } else {
+      drawTriangle(&triangles[i], image);
+      i += 3;
+    }
+  }
+}
+
+}  // namespace vsss::render::detail
