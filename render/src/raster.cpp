@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace vsss::render::detail {
 
@@ -47,8 +48,12 @@ struct Edge {
   int64_t step = 0;    // E per row: dx
   int64_t column = 0;  // a > 0: the first column inside; a < 0: the last one
   int64_t value = 0;   // a * column + b, in [0, |a|) when a != 0
-  int64_t shift = 0;   // per row: column moves by shift, value by remainder (then maybe 1 more)
+  // Per row the column moves by `shift` and the value by `remainder`; when the value then
+  // reaches |a|, one column more (by `towards`) is inside.
+  int64_t shift = 0;
   int64_t remainder = 0;
+  int64_t magnitude = std::numeric_limits<int64_t>::max();  // |a|; never reached when a = 0
+  int64_t towards = 0;
 
   Edge(Point from, Point to, int64_t row) {
     const int64_t dx = to.x - from.x, dy = to.y - from.y;
@@ -57,23 +62,22 @@ struct Edge {
     step = dx * kOne;
     b = (row * kOne + kHalf - from.y) * dx - (kHalf - from.x) * dy - (inclusive ? 0 : 1);
     if (a == 0) return;
-    const int64_t m = a > 0 ? a : -a;
-    column = a > 0 ? -floorDiv(b, m) : floorDiv(b, m);  // ceil(-b / a), floor(b / -a)
+    magnitude = a > 0 ? a : -a;
+    column = a > 0 ? -floorDiv(b, magnitude) : floorDiv(b, magnitude);  // ceil(-b/a), floor(b/-a)
     value = a * column + b;
-    // step = q * m + remainder with 0 <= remainder < m; the column moves by -q (a > 0) or q.
-    const int64_t q = floorDiv(step, m);
-    remainder = step - q * m;
+    // step = q * |a| + remainder, 0 <= remainder < |a|: the column moves by -q (a > 0) or q.
+    const int64_t q = floorDiv(step, magnitude);
+    remainder = step - q * magnitude;
     shift = a > 0 ? -q : q;
+    towards = a > 0 ? -1 : 1;
   }
   void nextRow() {
     b += step;
-    if (a == 0) return;
-    const int64_t m = a > 0 ? a : -a;
     column += shift;
     value += remainder;
-    if (value >= m) {  // one more column is inside
-      column += a > 0 ? -1 : 1;
-      value -= m;
+    if (value >= magnitude) {
+      column += towards;
+      value -= magnitude;
     }
   }
   // Narrows the columns [lo, hi] to those inside this edge on the current row.
@@ -128,16 +132,28 @@ void fillSpan(std::uint8_t* p, std::size_t n, const Paint& paint) {
     fillPixels(p, n, paint.word);
     return;
   }
-  constexpr std::uint32_t kLow = 0x00FF00FF, kRound = 0x00800080;
-  for (std::size_t i = 0; i < n; ++i, p += 4) {
-    std::uint32_t pixel;
-    std::memcpy(&pixel, p, 4);
-    std::uint32_t even = (pixel & kLow) * paint.keep + kRound;        // bytes 0 and 2
-    std::uint32_t odd = ((pixel >> 8) & kLow) * paint.keep + kRound;  // bytes 1 and 3
+  // Two pixels per 64-bit word: even bytes and odd bytes, each in 16-bit lanes.
+  constexpr std::uint64_t kLow = 0x00FF00FF00FF00FF, kRound = 0x0080008000800080;
+  const std::uint64_t keep = paint.keep;
+  const std::uint64_t source = paint.word | std::uint64_t{paint.word} << 32;
+  auto blend = [&](std::uint64_t pixels) {
+    std::uint64_t even = (pixels & kLow) * keep + kRound;
+    std::uint64_t odd = ((pixels >> 8) & kLow) * keep + kRound;
     even = ((even + ((even >> 8) & kLow)) >> 8) & kLow;
     odd = (odd + ((odd >> 8) & kLow)) & ~kLow;
-    pixel = (even | odd) + paint.word;
-    std::memcpy(p, &pixel, 4);
+    return (even | odd) + source;
+  };
+  for (; n >= 2; n -= 2, p += 8) {
+    std::uint64_t pixels;
+    std::memcpy(&pixels, p, 8);
+    pixels = blend(pixels);
+    std::memcpy(p, &pixels, 8);
+  }
+  if (n == 1) {
+    std::uint32_t last;
+    std::memcpy(&last, p, 4);
+    last = static_cast<std::uint32_t>(blend(last));
+    std::memcpy(p, &last, 4);
   }
 }
 
