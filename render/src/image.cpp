@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <iterator>
 
 #include <zlib.h>
@@ -25,11 +26,17 @@ std::size_t offset(const Image& image, int x, int y) {
 
 Image::Image(int w, int h, Rgba fill) : width(std::max(0, w)), height(std::max(0, h)) {
   rgba.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  for (std::size_t i = 0; i < rgba.size(); i += 4) {
-    rgba[i] = fill.r;
-    rgba[i + 1] = fill.g;
-    rgba[i + 2] = fill.b;
-    rgba[i + 3] = fill.a;
+  fillPixels(rgba.data(), rgba.size() / 4, fill);
+}
+
+void fillPixels(std::uint8_t* rgba, std::size_t n, Rgba colour) {
+  if (n == 0) return;
+  const std::uint8_t pixel[4] = {colour.r, colour.g, colour.b, colour.a};
+  std::memcpy(rgba, pixel, 4);
+  for (std::size_t done = 1; done < n;) {  // doubling copies of what is already written
+    const std::size_t more = std::min(done, n - done);
+    std::memcpy(rgba + 4 * done, rgba, 4 * more);
+    done += more;
   }
 }
 

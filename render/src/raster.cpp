@@ -98,30 +98,21 @@ int mul255(int x, int y) {
   return (t + (t >> 8)) >> 8;
 }
 
-// n copies of the 4-byte pixel `word` from p: one pixel, then doubling copies.
-void fillPixels(std::uint8_t* p, std::size_t n, std::uint32_t word) {
-  std::memcpy(p, &word, 4);
-  for (std::size_t done = 1; done < n;) {
-    const std::size_t more = std::min(done, n - done);
-    std::memcpy(p + 4 * done, p, 4 * more);
-    done += more;
-  }
-}
-
 // A triangle's colour, ready to write: opaque colours replace pixels, translucent ones blend
 // "over" them: channel = c * a / 255 + channel * (255 - a) / 255 (alpha: a + alpha * (255 - a)
 // / 255), each product rounded to nearest as llvmpipe rounds its 8-bit products.
 struct Paint {
-  explicit Paint(Rgba c) : opaque(c.a == 255), keep(255u - c.a) {
+  explicit Paint(Rgba c) : colour(c), opaque(c.a == 255), keep(255u - c.a) {
     const int a = c.a;
     const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(opaque ? c.r : mul255(c.r, a)),
                                    static_cast<std::uint8_t>(opaque ? c.g : mul255(c.g, a)),
                                    static_cast<std::uint8_t>(opaque ? c.b : mul255(c.b, a)), c.a};
     std::memcpy(&word, bytes, 4);  // in the pixels' own byte order, whatever the machine's
   }
+  Rgba colour;
   bool opaque;
   std::uint32_t keep;  // 255 - alpha
-  std::uint32_t word;  // the colour (premultiplied by its alpha when translucent)
+  std::uint32_t word;  // the colour's bytes, premultiplied by its alpha when translucent
 };
 
 // n pixels from p painted with `paint`. Blending takes two channels at a time in the 16-bit
@@ -129,7 +120,7 @@ struct Paint {
 // of a channel add up to at most 255, so no half overflows into the next.
 void fillSpan(std::uint8_t* p, std::size_t n, const Paint& paint) {
   if (paint.opaque) {
-    fillPixels(p, n, paint.word);
+    fillPixels(p, n, paint.colour);
     return;
   }
   // Two pixels per 64-bit word: even bytes and odd bytes, each in 16-bit lanes.
@@ -223,13 +214,6 @@ bool drawRectangle(const Vertex* v, Image& image) {
 }
 
 }  // namespace
-
-void clearImage(Image& image, Rgba colour) {
-  const std::uint8_t bytes[4] = {colour.r, colour.g, colour.b, colour.a};
-  std::uint32_t word;
-  std::memcpy(&word, bytes, 4);
-  if (!image.rgba.empty()) fillPixels(image.rgba.data(), image.rgba.size() / 4, word);
-}
 
 void drawTriangles(const std::vector<Vertex>& triangles, Image& image) {
   const std::size_t n = triangles.size() - triangles.size() % 3;

@@ -9,9 +9,6 @@
 
 namespace vsss::render::detail {
 
-// Sets every pixel of `image` to `colour`.
-void clearImage(Image& image, Rgba colour);
-
 // Draws `triangles` (three vertices per triangle, in order) into `image`, as GL draws them with
 // flat shading and blend function (SRC_ALPHA, ONE_MINUS_SRC_ALPHA; alpha ONE, ONE_MINUS_SRC_ALPHA):
 // - a pixel is covered when its centre (i + 0.5, j + 0.5) is inside the triangle; a centre on an

@@ -24,14 +24,17 @@ class RasterBackend final : public Backend {
     if (backdrop > 0) {
       if (!kept_.holds(scene)) {
         kept_.forget();  // until the new backdrop is drawn
-        backdrop_ = Image(scene.width, scene.height, scene.background);
+        if (backdrop_.width != scene.width || backdrop_.height != scene.height) {
+          backdrop_ = Image(scene.width, scene.height);
+        }
+        fillPixels(backdrop_.rgba.data(), backdrop_.rgba.size() / 4, scene.background);
         tessellate(scene, list_, 0, backdrop);
         detail::drawTriangles(list_.triangles, backdrop_);
         kept_.keep(scene);
       }
       image.rgba = backdrop_.rgba;  // same size: a copy into the image's memory
     } else {
-      detail::clearImage(image, scene.background);
+      fillPixels(image.rgba.data(), image.rgba.size() / 4, scene.background);
     }
     tessellate(scene, list_, backdrop, scene.items.size());
     detail::drawTriangles(list_.triangles, image);

@@ -183,6 +183,28 @@ TEST_CASE("a backdrop count beyond the items draws every item, after a longer ba
   CHECK(b->draw(s).at(10, 10) == Rgba{80, 0, 0, 255});
 }
 
+TEST_CASE("a backdrop is redrawn for another size with the same number of pixels") {
+  const std::string k = kind();
+  INFO(k);
+  auto sized = [](int w, int h) {
+    Scene s;
+    s.width = w;
+    s.height = h;
+    s.background = {0, 0, 90, 255};
+    s.add(Fill{{{0, 0}, {10, 0}, {10, 5}, {0, 5}}, {200, 0, 0}}, Space::Pixel);
+    s.add(Fill{{{0, 0}, {3, 0}, {3, 3}, {0, 3}}, {0, 200, 0}}, Space::Pixel);
+    s.backdrop = 1;
+    return s;
+  };
+  auto b = make(k);
+  Image image;
+  for (const auto& [w, h] : {std::pair{40, 20}, std::pair{20, 40}, std::pair{40, 20}}) {
+    const Scene s = sized(w, h);
+    b->draw(s, image);
+    CHECK(image == make(k)->draw(s));
+  }
+}
+
 TEST_CASE("the tools draw with the raster backend, and each backend says what draws") {
   CHECK(makeBackend()->name().rfind("raster", 0) == 0);
   auto b = makeOsmesaBackend();

@@ -24,6 +24,9 @@ struct Image {
   bool operator==(const Image&) const = default;
 };
 
+// Sets n pixels from `rgba` (4 bytes each: r, g, b, a), e.g. an image's row span, to `colour`.
+void fillPixels(std::uint8_t* rgba, std::size_t n, Rgba colour);
+
 // The PNG row filter: what each byte is stored as before deflate. Frames are large flat areas,
 // so Up (the byte above) turns most rows into zeros; Adaptive tries None, Sub, Up and Paeth per
 // row and keeps the smallest sum, a little smaller for a lot more time (bench_render).
