@@ -103,10 +103,10 @@ int mul255(int x, int y) {
 // / 255), each product rounded to nearest as llvmpipe rounds its 8-bit products.
 struct Paint {
   explicit Paint(Rgba c) : colour(c), opaque(c.a == 255), keep(255u - c.a) {
-    const int a = c.a;
-    const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(opaque ? c.r : mul255(c.r, a)),
-                                   static_cast<std::uint8_t>(opaque ? c.g : mul255(c.g, a)),
-                                   static_cast<std::uint8_t>(opaque ? c.b : mul255(c.b, a)), c.a};
+    const int a = c.a;  // mul255(x, 255) is x: an opaque colour's bytes are its own
+    const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(mul255(c.r, a)),
+                                   static_cast<std::uint8_t>(mul255(c.g, a)),
+                                   static_cast<std::uint8_t>(mul255(c.b, a)), c.a};
     std::memcpy(&word, bytes, 4);  // in the pixels' own byte order, whatever the machine's
   }
   Rgba colour;
@@ -115,15 +115,19 @@ struct Paint {
   std::uint32_t word;  // the colour's bytes, premultiplied by its alpha when translucent
 };
 
-// n pixels from p painted with `paint`. Blending takes two channels at a time in the 16-bit
-// halves of a 32-bit word: a product and its rounding stay below 2^16, and the two rounded terms
-// of a channel add up to at most 255, so no half overflows into the next.
+// n pixels from p painted with `paint`. Blending works on two pixels at a time, their even and
+// their odd bytes each spread into the four 16-bit lanes of a 64-bit word: a product and its
+// rounding stay below 2^16, and a channel's two rounded terms add up to at most 255, so no lane
+// overflows into the next.
 void fillSpan(std::uint8_t* p, std::size_t n, const Paint& paint) {
   if (paint.opaque) {
-    fillPixels(p, n, paint.colour);
+    if (n > 8) {
+      fillPixels(p, n, paint.colour);
+    } else {  // most spans of text and thin lines: a few pixels, not worth a call
+      for (std::size_t i = 0; i < n; ++i) std::memcpy(p + 4 * i, &paint.word, 4);
+    }
     return;
   }
-  // Two pixels per 64-bit word: even bytes and odd bytes, each in 16-bit lanes.
   constexpr std::uint64_t kLow = 0x00FF00FF00FF00FF, kRound = 0x0080008000800080;
   const std::uint64_t keep = paint.keep;
   const std::uint64_t source = paint.word | std::uint64_t{paint.word} << 32;

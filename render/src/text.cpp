@@ -46,8 +46,11 @@ void appendText(std::string_view text, double x, double y, double height, Rgba c
                 std::vector<Vertex>& out) {
   std::string s = printable(text);
   if (s.empty()) return;
-  // Floats, not chars: the font stores floats into the buffer, so keep it float-typed.
-  std::vector<float> buffer(s.size() * kMaxQuadsPerChar * 4 * kFloatsPerVertex);
+  // Floats, not chars: the font stores floats into the buffer, so keep it float-typed. One
+  // buffer per thread, grown as needed and never cleared: the font writes every vertex it
+  // reports (zeroing a fresh one per string cost as much as the rest of the text).
+  thread_local std::vector<float> buffer;
+  buffer.resize(std::max(buffer.size(), s.size() * kMaxQuadsPerChar * 4 * kFloatsPerVertex));
   const int quads = stb_easy_font_print(0.0f, 0.0f, s.data(), nullptr, buffer.data(),
                                         static_cast<int>(buffer.size() * sizeof(float)));
   const double scale = height / kCapUnits;
