@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   (void)osmesa->draw(buildFrameScene(busyFrame(0), field, options));  // warm up llvmpipe's JIT
   std::printf(
       "backends: %s; %s\nframe: %dx%d, all overlays; best of %d rounds of %d frames\n"
-      "(PNG lines: the raster backend)\n\n",
+      "(the PNG lines after the backends': the raster backend)\n\n",
       backend->name().c_str(), osmesa->name().c_str(), options.width, options.height, kRounds,
       frames);
 
@@ -108,8 +108,11 @@ int main(int argc, char** argv) {
       std::printf("%-50s %8.1f frames/s  (%.2f ms/frame)\n", (kind + ": " + what).c_str(), fps,
                   1e3 / fps);
     };
-    // What the tools do: one image reused for every frame of a window.
+    // What the tools do: every frame of a window into the backend's own image.
     line("drawing (scene + tessellation + pixels)", bestFps(frames, [&](int k) {
+           (void)b->drawFrame(buildFrameScene(inputs[k], field, options));
+         }));
+    line("drawing into the caller's reused image", bestFps(frames, [&](int k) {
            b->draw(buildFrameScene(inputs[k], field, options), image);
          }));
     line("drawing, the backdrop redrawn each frame", bestFps(frames, [&](int k) {
@@ -117,6 +120,9 @@ int main(int argc, char** argv) {
          }));
     line("drawing into a new image each frame", bestFps(frames, [&](int k) {
            (void)b->draw(buildFrameScene(inputs[k], field, options));
+         }));
+    line("drawing + PNG (default: zlib 1, Up filter)", bestFps(frames, [&](int k) {
+           writePng(b->drawFrame(buildFrameScene(inputs[k], field, options)), png);
          }));
   }
   auto filterName = [](PngFilter f) {
@@ -137,8 +143,7 @@ int main(int argc, char** argv) {
         PngOptions{3, PngFilter::Up}, PngOptions{6, PngFilter::Up},
         PngOptions{1, PngFilter::Adaptive}}) {
     const double both = bestFps(frames, [&](int k) {
-      backend->draw(buildFrameScene(inputs[k], field, options), image);
-      writePng(image, png, png_options);
+      writePng(backend->drawFrame(buildFrameScene(inputs[k], field, options)), png, png_options);
     });
     char label[64];
     const bool is_default = png_options.compression == PngOptions{}.compression &&

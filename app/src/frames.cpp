@@ -158,7 +158,9 @@ FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::
   if (!std::filesystem::is_directory(out)) {
     throw std::invalid_argument("cannot create the output directory '" + out.string() + "'");
   }
+  // One backend for the frames and one for the sheet's tiles: each keeps its own backdrop.
   const auto backend = render::makeBackend();
+  const auto tile_backend = render::makeBackend();
   const sim::FieldModel field;  // recordings are of the standard field
   const auto every = static_cast<std::size_t>(o.every);
   // Start on the grid of the marked tick so that tick is one of the frames.
@@ -185,11 +187,11 @@ FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::
   }
   FrameWindow result;
   std::size_t next_pick = 0;
-  render::Image image, tile_image;
+  render::Image tile_image;
   for (std::size_t n = 0; n < count; ++n) {
     const std::size_t index = first + n * every;
     const render::FrameInput input = render::frameInput(rec, index, o.trail, &referee_ticks);
-    backend->draw(render::buildFrameScene(input, field, o.frame), image);
+    const render::Image& image = backend->drawFrame(render::buildFrameScene(input, field, o.frame));
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06zu.png", n);
     write(image, (out / name).string());
@@ -198,7 +200,7 @@ FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::
     result.times.push_back(input.snapshot.world.time);
     result.indices.push_back(index);
     if (next_pick < picks.size() && picks[next_pick] == n) {
-      backend->draw(render::buildFrameScene(input, field, tile), tile_image);
+      tile_backend->draw(render::buildFrameScene(input, field, tile), tile_image);
       char note[64];
       std::snprintf(note, sizeof note, "%s %.1f s, %s",
                     std::string(sim::toString(input.snapshot.command.foul)).c_str(),

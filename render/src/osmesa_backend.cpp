@@ -48,6 +48,11 @@ class OsmesaBackend final : public Backend {
     canvas_.draw(scene, image);
   }
 
+  const Image& drawFrame(const Scene& scene) override {
+    draw(scene, frame_);
+    return frame_;
+  }
+
   std::string name() const override {
     return "osmesa: " + (renderer_.empty() ? std::string("not used yet") : renderer_);
   }
@@ -56,6 +61,7 @@ class OsmesaBackend final : public Backend {
   OSMesaContext context_ = nullptr;
   std::array<unsigned char, 4> pixel_{};  // OSMesa's buffer: the context stays bound to it
   detail::GlCanvas canvas_;
+  Image frame_;  // drawFrame's
   std::string renderer_;
 };
 

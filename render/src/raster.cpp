@@ -164,7 +164,7 @@ int64_t firstCentreFrom(int64_t c) {
   return -floorDiv(kHalf - c, kOne);
 }
 
-void drawTriangle(const Vertex* v, Image& image) {
+void drawTriangle(const Vertex* v, Image& image, TileMask* touched) {
   if (v[2].colour.a == 0) return;
   Point p[3];
   for (int k = 0; k < 3; ++k) {
@@ -183,6 +183,7 @@ void drawTriangle(const Vertex* v, Image& image) {
   const int64_t col0 = std::max<int64_t>(0, firstCentreFrom(xmin));
   const int64_t col1 = std::min<int64_t>(image.width - 1, floorDiv(xmax - kHalf, kOne));
   if (row0 > row1 || col0 > col1) return;
+  if (touched != nullptr) touched->mark(col0, row0, col1, row1);
   Edge edges[3] = {{p[0], p[1], row0}, {p[1], p[2], row0}, {p[2], p[0], row0}};
   const Paint paint(v[2].colour);
   for (int64_t j = row0; j <= row1; ++j) {
@@ -196,7 +197,7 @@ void drawTriangle(const Vertex* v, Image& image) {
 // Draws the triangle pair (a, b, c), (a, c, d) as one rectangle when it is an axis-aligned one of
 // one colour, as the tessellator emits rectangles and text glyphs, and says whether it did. The
 // pixels are those the two triangles cover: centres in [left, right) x [top, bottom).
-bool drawRectangle(const Vertex* v, Image& image) {
+bool drawRectangle(const Vertex* v, Image& image, TileMask* touched) {
   auto same = [](const Vertex& p, const Vertex& q) { return p.x == q.x && p.y == q.y; };
   const Vertex &a = v[0], &b = v[1], &c = v[2], &d = v[5];
   if (!same(v[3], a) || !same(v[4], c) || !(v[2].colour == v[5].colour)) return false;
@@ -210,8 +211,10 @@ bool drawRectangle(const Vertex* v, Image& image) {
   const int64_t col1 = std::min<int64_t>(image.width, firstCentreFrom(std::max(p.x, q.x)));
   const int64_t row0 = std::max<int64_t>(0, firstCentreFrom(std::min(p.y, q.y)));
   const int64_t row1 = std::min<int64_t>(image.height, firstCentreFrom(std::max(p.y, q.y)));
+  if (row0 >= row1 || col0 >= col1) return true;
+  if (touched != nullptr) touched->mark(col0, row0, col1 - 1, row1 - 1);
   const Paint paint(c.colour);
-  for (int64_t j = row0; j < row1 && col0 < col1; ++j) {
+  for (int64_t j = row0; j < row1; ++j) {
     fillSpan(pixel(image, col0, j), static_cast<std::size_t>(col1 - col0), paint);
   }
   return true;
@@ -219,14 +222,52 @@ bool drawRectangle(const Vertex* v, Image& image) {
 
 }  // namespace
 
-void drawTriangles(const std::vector<Vertex>& triangles, Image& image) {
+void drawTriangles(const std::vector<Vertex>& triangles, Image& image, TileMask* touched) {
   const std::size_t n = triangles.size() - triangles.size() % 3;
   for (std::size_t i = 0; i < n;) {
-    if (i + 6 <= n && drawRectangle(&triangles[i], image)) {
+    if (i + 6 <= n && drawRectangle(&triangles[i], image, touched)) {
       i += 6;
     } else {
-      drawTriangle(&triangles[i], image);
+      drawTriangle(&triangles[i], image, touched);
       i += 3;
+    }
+  }
+}
+
+void TileMask::reset(int width, int height) {
+  width_ = width;
+  height_ = height;
+  columns_ = (width + kTile - 1) / kTile;
+  rows_ = (height + kTile - 1) / kTile;
+  marked_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), 0);
+}
+
+void TileMask::mark(int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
+  for (int64_t ty = y0 / kTile; ty <= y1 / kTile; ++ty) {
+    const auto row = static_cast<std::size_t>(ty) * static_cast<std::size_t>(columns_);
+    for (int64_t tx = x0 / kTile; tx <= x1 / kTile; ++tx) {
+      marked_[row + static_cast<std::size_t>(tx)] = 1;
+    }
+  }
+}
+
+void TileMask::copy(const Image& from, Image& to) const {
+  const auto stride = static_cast<std::size_t>(width_) * 4;
+  for (int ty = 0; ty < rows_; ++ty) {
+    const std::uint8_t* marks = marked_.data() + static_cast<std::size_t>(ty) * columns_;
+    for (int tx = 0; tx < columns_;) {
+      if (!marks[tx]) {
+        ++tx;
+        continue;
+      }
+      const int first = tx;  // a run of marked tiles, copied row by row
+      while (tx < columns_ && marks[tx]) ++tx;
+      const auto x = static_cast<std::size_t>(first) * kTile * 4;
+      const std::size_t bytes = std::min(stride, static_cast<std::size_t>(tx) * kTile * 4) - x;
+      for (int y = ty * kTile; y < std::min(height_, (ty + 1) * kTile); ++y) {
+        const std::size_t at = static_cast<std::size_t>(y) * stride + x;
+        std::memcpy(to.rgba.data() + at, from.rgba.data() + at, bytes);
+      }
     }
   }
 }

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -165,6 +166,34 @@ TEST_CASE("frames that share a backdrop draw as if each were drawn alone") {
   }
   CHECK(alone(sa) != alone(sb));
   CHECK(alone(sb) != alone(ss));
+}
+
+TEST_CASE("a window of frames drawn into the backend's own image draws as if each were alone") {
+  FrameOptions o;
+  o.overlays = Overlays::all();
+  FrameInput a = test::sampleFrame();
+  a.trails.ball = {{0.0, 0.0}, {0.1, 0.1}, {0.3, 0.2}};
+  std::vector<Scene> scenes;
+  for (int k = 0; k < 6; ++k) {  // the ball and a robot move; the field stays
+    FrameInput f = a;
+    f.snapshot.world.ball.position = {-0.6 + 0.25 * k, 0.5 - 0.2 * k};
+    f.snapshot.world.robot(Team::Blue, 1).pose = {{0.1 * k - 0.3, -0.4 + 0.15 * k}, 0.4 * k};
+    f.snapshot.world.time += k / 60.0;
+    scenes.push_back(buildFrameScene(f, {}, o));
+  }
+  FrameInput swapped = a;  // another backdrop in the middle of the window
+  swapped.snapshot.world.left_team = Team::Yellow;
+  scenes.insert(scenes.begin() + 3, buildFrameScene(swapped, {}, o));
+  const std::string k = kind();
+  INFO(k);
+  auto b = make(k);
+  Image elsewhere;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    INFO("frame " << i);
+    if (i == 5) b->draw(buildLegendScene(300), elsewhere);  // a draw into another image between
+    const Image& frame = b->drawFrame(scenes[i]);
+    CHECK(frame == make(k)->draw(scenes[i]));
+  }
 }
 
 TEST_CASE("a backdrop count beyond the items draws every item, after a longer backdrop too") {

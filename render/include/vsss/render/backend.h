@@ -32,6 +32,10 @@ class Backend {
   // The same into `image`, whose memory is reused when it already has the scene's size: what a
   // loop over many frames calls, since a fresh 2 MiB buffer per frame costs page faults.
   virtual void draw(const Scene& scene, Image& image) = 0;
+  // The same into an image the backend owns, valid and unchanged until this backend draws
+  // again: what a window of frames calls. Because nobody else writes that image, a backend may
+  // restore only the parts of a kept backdrop that the last frame drew over.
+  virtual const Image& drawFrame(const Scene& scene) = 0;
   // What draws, e.g. "osmesa: llvmpipe (LLVM 15.0.6, 256 bits)".
   virtual std::string name() const = 0;
 };
