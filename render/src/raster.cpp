@@ -138,6 +138,26 @@ void fillSpan(std::uint8_t* p, std::size_t n, const Paint& paint) {
     odd = (odd + ((odd >> 8) & kLow)) & ~kLow;
     return (even | odd) + source;
   };
+  // Four pixels at a time in sixteen 16-bit lanes (GCC and Clang vector types; SIMD where the
+  // target has it, plain code where not): the same arithmetic, byte by byte.
+  using Bytes = std::uint8_t __attribute__((vector_size(16)));
+  using Lanes = std::uint16_t __attribute__((vector_size(32)));
+  if (n >= 4) {
+    std::uint8_t pattern[16];
+    for (int k = 0; k < 16; k += 4) std::memcpy(pattern + k, &paint.word, 4);
+    Bytes source_bytes;
+    std::memcpy(&source_bytes, pattern, 16);
+    const Lanes source4 = __builtin_convertvector(source_bytes, Lanes);
+    const auto keep4 = static_cast<std::uint16_t>(paint.keep);
+    for (; n >= 4; n -= 4, p += 16) {
+      Bytes bytes;
+      std::memcpy(&bytes, p, 16);
+      Lanes t = __builtin_convertvector(bytes, Lanes) * keep4 + 128;
+      t = ((t + (t >> 8)) >> 8) + source4;
+      bytes = __builtin_convertvector(t, Bytes);
+      std::memcpy(p, &bytes, 16);
+    }
+  }
   for (; n >= 2; n -= 2, p += 8) {
     std::uint64_t pixels;
     std::memcpy(&pixels, p, 8);

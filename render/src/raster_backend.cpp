@@ -1,5 +1,5 @@
 // The raster backend: the tessellator's triangles drawn by our own scanline rasterizer
-// (raster.h) straight into the image. No GL, no library: the same pixels on every machine.
+// (raster.h) straight into the image. No GL and no library to depend on.
 #include <string>
 
 #include "kept_backdrop.h"

@@ -44,9 +44,9 @@ class Backend {
 // the calling thread for each draw. Throws BackendError when OSMesa cannot create a context.
 std::unique_ptr<Backend> makeOsmesaBackend();
 
-// Our scanline rasterizer: no GL, integer arithmetic after snapping vertices to 1/256 px, so the
-// same scene gives the same pixels on any machine. Several times faster than OSMesa for these
-// flat 2D scenes (bench_render). One backend per thread.
+// Our scanline rasterizer: no GL, integer arithmetic after snapping vertices to 1/256 px, so its
+// pixels depend only on the tessellator's triangles (not on a GL driver or the CPU). Several
+// times faster than OSMesa for these flat 2D scenes (bench_render). One backend per thread.
 std::unique_ptr<Backend> makeRasterBackend();
 
 // The backend the tools use: the raster backend.
