@@ -43,9 +43,9 @@ int64_t floorDiv(int64_t a, int64_t b) {  // b > 0
 // on a left edge (going up the picture) or a top edge (horizontal, going right): the tie rule
 // that gives a pixel centre on an edge shared by two triangles to exactly one of them.
 struct Edge {
-  int64_t a = 0;       // E per column: -dy
+  int64_t a = 0;       // E per column: -dy * 256 (dx, dy in 1/256 px)
   int64_t b = 0;       // E at column 0 of the current row, less 1 unless the tie is inside
-  int64_t step = 0;    // E per row: dx
+  int64_t step = 0;    // E per row: dx * 256
   int64_t column = 0;  // a > 0: the first column inside; a < 0: the last one
   int64_t value = 0;   // a * column + b, in [0, |a|) when a != 0
   // Per row the column moves by `shift` and the value by `remainder`; when the value then
