@@ -77,7 +77,7 @@ class LossyRelay {
 // A short served game: blue is `vsss play --policy bt` in a thread, yellow is fsm in-process.
 // `before` may send datagrams to the hub before the game starts; with `lossy`, every datagram
 // between the two goes through a LossyRelay.
-Served serveShortGame(const std::function<void(const net::Hub&)>& before, bool lossy = false) {
+Served serveShortGameOnce(const std::function<void(const net::Hub&)>& before, bool lossy) {
   net::PlayOptions p;
   p.team = sim::Team::Blue;
   p.vision = loopback(freePort());
@@ -126,6 +126,11 @@ Served serveShortGame(const std::function<void(const net::Hub&)>& before, bool l
     }
   }
   return out;
+}
+
+// The same, with fresh ports when one the client was to listen on was taken first.
+Served serveShortGame(const std::function<void(const net::Hub&)>& before, bool lossy = false) {
+  return net::testing::retryOnPortClash([&] { return serveShortGameOnce(before, lossy); });
 }
 
 std::string packetWith(std::uint32_t id, sim::Team team, double left, double right) {

@@ -3,6 +3,7 @@
 // out-of-order frames skipped, gaps counted, GAME_ON assumed until the referee speaks, no
 // motion outside GAME_ON, a placement for each restart. 127.0.0.1 only.
 #include <catch2/catch.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -56,12 +57,16 @@ TEST_CASE("play: FIRASim frames without a referee, then VSSReferee's commands") 
   const net::UdpSocket placements = net::UdpSocket::listen(loopback(0), "test placements");
   net::PlayOptions o;
   o.team = sim::Team::Yellow;
-  o.vision = loopback(freePort());
-  o.referee = loopback(freePort());
   o.commands = commands.local();
   o.placements = placements.local();
   std::ostringstream log;
-  net::PlayClient client(o, std::make_unique<sim::ChaserPolicy>(), log);
+  std::optional<net::PlayClient> client_slot;
+  net::testing::retryOnPortClash([&] {
+    o.vision = loopback(freePort());
+    o.referee = loopback(freePort());
+    client_slot.emplace(o, std::make_unique<sim::ChaserPolicy>(), log);
+  });
+  net::PlayClient& client = *client_slot;
   std::atomic<bool> stop{false};
   std::thread player([&] { client.run(&stop); });
 
