@@ -102,7 +102,7 @@ int mul255(int x, int y) {
 // "over" them: channel = c * a / 255 + channel * (255 - a) / 255 (alpha: a + alpha * (255 - a)
 // / 255), each product rounded to nearest as llvmpipe rounds its 8-bit products.
 struct Paint {
-  explicit Paint(Rgba c) : colour(c), opaque(c.a == 255), keep(255u - c.a) {
+  explicit Paint(Rgba c) : colour(c), keep(255u - c.a) {
     const int a = c.a;  // mul255(x, 255) is x: an opaque colour's bytes are its own
     const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(mul255(c.r, a)),
                                    static_cast<std::uint8_t>(mul255(c.g, a)),
@@ -110,17 +110,14 @@ struct Paint {
     std::memcpy(&word, bytes, 4);  // in the pixels' own byte order, whatever the machine's
   }
   Rgba colour;
-  bool opaque;
   std::uint32_t keep;  // 255 - alpha
   std::uint32_t word;  // the colour's bytes, premultiplied by its alpha when translucent
 };
 
-// n pixels from p painted with `paint`. Blending works on two pixels at a time, their even and
-// their odd bytes each spread into the four 16-bit lanes of a 64-bit word: a product and its
-// rounding stay below 2^16, and a channel's two rounded terms add up to at most 255, so no lane
-// overflows into the next.
+// n pixels from p painted with `paint`. Blending takes each byte into a 16-bit lane: a product
+// and its rounding stay below 2^16, and a channel's two rounded terms add up to at most 255.
 void fillSpan(std::uint8_t* p, std::size_t n, const Paint& paint) {
-  if (paint.opaque) {
+  if (paint.colour.a == 255) {
     if (n > 8) {
       fillPixels(p, n, paint.colour);
     } else {  // most spans of text and thin lines: a few pixels, not worth a call
@@ -128,47 +125,32 @@ void fillSpan(std::uint8_t* p, std::size_t n, const Paint& paint) {
     }
     return;
   }
-  constexpr std::uint64_t kLow = 0x00FF00FF00FF00FF, kRound = 0x0080008000800080;
-  const std::uint64_t keep = paint.keep;
-  const std::uint64_t source = paint.word | std::uint64_t{paint.word} << 32;
-  auto blend = [&](std::uint64_t pixels) {
-    std::uint64_t even = (pixels & kLow) * keep + kRound;
-    std::uint64_t odd = ((pixels >> 8) & kLow) * keep + kRound;
-    even = ((even + ((even >> 8) & kLow)) >> 8) & kLow;
-    odd = (odd + ((odd >> 8) & kLow)) & ~kLow;
-    return (even | odd) + source;
-  };
   // Four pixels at a time in sixteen 16-bit lanes (GCC and Clang vector types; SIMD where the
-  // target has it, plain code where not): the same arithmetic, byte by byte.
+  // target has it, plain code where not); a last 1-3 pixels go through a padded copy.
   using Bytes = std::uint8_t __attribute__((vector_size(16)));
   using Lanes = std::uint16_t __attribute__((vector_size(32)));
-  if (n >= 4) {
-    std::uint8_t pattern[16];
-    for (int k = 0; k < 16; k += 4) std::memcpy(pattern + k, &paint.word, 4);
-    Bytes source_bytes;
-    std::memcpy(&source_bytes, pattern, 16);
-    const Lanes source4 = __builtin_convertvector(source_bytes, Lanes);
-    const auto keep4 = static_cast<std::uint16_t>(paint.keep);
-    for (; n >= 4; n -= 4, p += 16) {
-      Bytes bytes;
-      std::memcpy(&bytes, p, 16);
-      Lanes t = __builtin_convertvector(bytes, Lanes) * keep4 + 128;
-      t = ((t + (t >> 8)) >> 8) + source4;
-      bytes = __builtin_convertvector(t, Bytes);
-      std::memcpy(p, &bytes, 16);
-    }
+  std::uint8_t pattern[16];
+  for (int k = 0; k < 16; k += 4) std::memcpy(pattern + k, &paint.word, 4);
+  Bytes source_bytes;
+  std::memcpy(&source_bytes, pattern, 16);
+  const Lanes source = __builtin_convertvector(source_bytes, Lanes);
+  const auto keep = static_cast<std::uint16_t>(paint.keep);
+  auto blend = [&](Bytes bytes) {
+    Lanes t = __builtin_convertvector(bytes, Lanes) * keep + 128;
+    t = ((t + (t >> 8)) >> 8) + source;
+    return __builtin_convertvector(t, Bytes);
+  };
+  for (; n >= 4; n -= 4, p += 16) {
+    Bytes bytes;
+    std::memcpy(&bytes, p, 16);
+    bytes = blend(bytes);
+    std::memcpy(p, &bytes, 16);
   }
-  for (; n >= 2; n -= 2, p += 8) {
-    std::uint64_t pixels;
-    std::memcpy(&pixels, p, 8);
-    pixels = blend(pixels);
-    std::memcpy(p, &pixels, 8);
-  }
-  if (n == 1) {
-    std::uint32_t last;
-    std::memcpy(&last, p, 4);
-    last = static_cast<std::uint32_t>(blend(last));
-    std::memcpy(p, &last, 4);
+  if (n > 0) {
+    Bytes bytes{};
+    std::memcpy(&bytes, p, 4 * n);
+    bytes = blend(bytes);
+    std::memcpy(p, &bytes, 4 * n);
   }
 }
 
