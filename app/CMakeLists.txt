@@ -1,57 +1,86 @@
 add_subdirectory(net)  # vsss_net: the league's protocols over UDP (docs/NETWORK.md)
 
-# vsss_app: the wiring layer (policy registry, scenario runner, tournament); vsss: the CLI.
-vsss_library(vsss_app
-  SOURCES
-    src/calibration.cpp
-    src/calibration_fit.cpp
-    src/cli.cpp
-    src/frames.cpp
-    src/html.cpp
-    src/input.cpp
-    src/match_report.cpp
-    src/output_dir.cpp
-    src/physics_file.cpp
-    src/policies.cpp
-    src/scenario_model.cpp
-    src/scenario_parse.cpp
-    src/scenario_report.cpp
-    src/scenario_run.cpp
-    src/stats.cpp
-    src/text_file.cpp
-    src/tournament.cpp
-    src/tournament_files.cpp
-    src/tournament_report.cpp
-    src/tournament_summary.cpp
-  PUBLIC_LIBS vsss_sim vsss_strategy vsss_render cxxopts::cxxopts
-  PRIVATE_LIBS yaml-cpp Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+# app/ in rooms, one library per feature, each with its headers (<room>/include/vsss/app/) and
+# sources (<room>/src/); a room links only the rooms below it (docs/ARCHITECTURE.md):
+#   io <- report, teams <- scenario, tournament, calibration <- cli (the vsss binary)
+function(vsss_app_room name dir)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND ${dir}/src/)
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/include)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+  vsss_target_defaults(${name})
+endfunction()
 
-# The subcommands, one file each (app/src/commands.h), as a library: the vsss binary and the tests
+# Input and output rules shared by every room: strict numbers and bounded files, staged outputs,
+# physics profiles, exit codes and the error guard.
+vsss_app_room(vsss_app_io io
+  SOURCES cli.cpp input.cpp output_dir.cpp physics_file.cpp text_file.cpp
+  PUBLIC_LIBS vsss_sim cxxopts::cxxopts
+  PRIVATE_LIBS yaml-cpp)
+
+# What people read: HTML helpers, PNG frame windows and contact sheets, match summaries.
+vsss_app_room(vsss_app_report report
+  SOURCES frames.cpp html.cpp match_report.cpp
+  PUBLIC_LIBS vsss_app_io vsss_render)
+
+# Team policies by spec: the one place that knows every policy in the house.
+vsss_app_room(vsss_app_teams teams
+  SOURCES policies.cpp
+  PUBLIC_LIBS vsss_app_io vsss_strategy)
+
+# Scenario files: parser, runner, failure reports.
+vsss_app_room(vsss_app_scenario scenario
+  SOURCES scenario_model.cpp scenario_parse.cpp scenario_report.cpp scenario_run.cpp
+  PUBLIC_LIBS vsss_app_teams vsss_app_report
+  PRIVATE_LIBS yaml-cpp)
+
+# Tournaments: planning, playing, their files, statistics and reports.
+vsss_app_room(vsss_app_tournament tournament
+  SOURCES stats.cpp tournament.cpp tournament_files.cpp tournament_report.cpp
+          tournament_summary.cpp
+  PUBLIC_LIBS vsss_app_teams vsss_app_report
+  PRIVATE_LIBS Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+
+# Calibration against FIRASim traces and the fit.
+vsss_app_room(vsss_app_calibration calibration
+  SOURCES calibration.cpp calibration_fit.cpp
+  PUBLIC_LIBS vsss_app_io
+  PRIVATE_LIBS yaml-cpp Eigen3::Eigen)
+
+# Every room of the wiring layer, for the tests and benchmarks that use several.
+add_library(vsss_app INTERFACE)
+target_link_libraries(vsss_app INTERFACE vsss_app_io vsss_app_report vsss_app_teams
+                      vsss_app_scenario vsss_app_tournament vsss_app_calibration)
+
+# The subcommands, one file each (cli/commands.h), as a library: the vsss binary and the tests
 # that run a subcommand in-process link the same objects.
 add_library(vsss_commands STATIC
-  src/cmd_bt.cpp
-  src/cmd_calibrate.cpp
-  src/cmd_match.cpp
-  src/cmd_merge.cpp
-  src/cmd_render.cpp
-  src/cmd_replay.cpp
-  src/cmd_scenario.cpp
-  src/cmd_sim.cpp
-  src/cmd_tournament.cpp
-  src/cmd_serve.cpp
-  src/cmd_play.cpp
-  src/game_flags.cpp)
-target_include_directories(vsss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  cli/cmd_bt.cpp
+  cli/cmd_calibrate.cpp
+  cli/cmd_match.cpp
+  cli/cmd_merge.cpp
+  cli/cmd_render.cpp
+  cli/cmd_replay.cpp
+  cli/cmd_scenario.cpp
+  cli/cmd_sim.cpp
+  cli/cmd_tournament.cpp
+  cli/cmd_serve.cpp
+  cli/cmd_play.cpp
+  cli/game_flags.cpp)
+target_include_directories(vsss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(vsss_commands PUBLIC vsss_app PRIVATE vsss_net)
 vsss_target_defaults(vsss_commands)
 
-add_executable(vsss src/main.cpp)
+add_executable(vsss cli/main.cpp)
 target_link_libraries(vsss PRIVATE vsss_commands)
 vsss_target_defaults(vsss)
 
 if(VSSS_FUZZ)
   # The scenario parser and the tournament-directory reader under libFuzzer (docs/INPUT.md).
-  target_compile_options(vsss_app PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  foreach(room io report teams scenario tournament calibration)
+    target_compile_options(vsss_app_${room} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endforeach()
   foreach(target fuzz_scenario_yaml fuzz_manifest)
     add_executable(${target} fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE vsss_app)
