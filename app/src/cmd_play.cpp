@@ -3,6 +3,8 @@
 #include <cinttypes>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "commands.h"
 #include "vsss/app/cli.h"
@@ -28,12 +30,15 @@ int runPlay(int argc, char** argv) {
         "placements", "Send VSSRef_Placement here",
         cxxopts::value<std::string>()->default_value("127.0.0.1:10004"))(
         "side",
-        "Which goal the team defends when the server does not say: auto (blue defends -x in "
-        "the first half), left (-x) or right (+x)",
+        "Which goal the team defends at kickoff when the server does not say (VSSReferee does "
+        "not): auto (blue defends -x), left (-x) or right (+x); vsss serve's tags always win",
         cxxopts::value<std::string>()->default_value("auto"))(
-        "idle-exit", "Leave after this many s without a datagram (0: never)",
-        cxxopts::value<std::string>()->default_value("0"))("multicast", "Allow multicast groups")(
-        "other-hosts", "Allow addresses outside 127.0.0.0/8")(
+        "swap-at-half",
+        "The referee swaps ends at half time (this VSSReferee does not): change ends in the "
+        "second half")("idle-exit", "Leave after this many s without a datagram (0: never)",
+                       cxxopts::value<std::string>()->default_value("0"))(
+        "multicast", "Allow multicast groups")("other-hosts",
+                                               "Allow addresses outside 127.0.0.0/8")(
         "physics",
         "The served world's physics, for the team's robot model: " + std::string(kPhysicsHelp),
         cxxopts::value<std::string>()->default_value("firasim"));
@@ -56,6 +61,7 @@ int runPlay(int argc, char** argv) {
     } else {
       throw UsageError("--side is auto, left or right");
     }
+    play.swap_at_half = args.count("swap-at-half") > 0;
     play.idle_exit = flagNumber(args, "idle-exit", {0.0, 86400.0, "s"});
     play.robot = loadPhysics(args["physics"].as<std::string>()).robot;
     play.reach.multicast = args.count("multicast") > 0;
@@ -75,11 +81,18 @@ int runPlay(int argc, char** argv) {
                  play.referee.str().c_str(), play.commands.str().c_str());
     const bool over = client.run();
     const net::PlayCounters& c = client.counters();
+    const auto from = [](const std::optional<net::Endpoint>& e) {
+      return e ? e->str() : std::string("nobody");
+    };
+    std::printf("vsss play: vision from %s, referee from %s; %" PRId64
+                " datagrams from other senders\n",
+                from(c.vision_from).c_str(), from(c.referee_from).c_str(), c.strangers);
     std::printf("vsss play: %s; %" PRId64 " frames, %" PRId64 " referee commands, %" PRId64
                 " placements sent; %" PRId64 " duplicate, %" PRId64 " out-of-order, %" PRId64
                 " lost frames; %" PRId64 " malformed datagrams\n",
-                over ? "game over" : "stopped", c.frames, c.referee_commands, c.placements_sent,
-                c.duplicate_frames, c.old_frames, c.lost_frames, c.malformed);
+                over ? (c.halted ? "game over (HALT)" : "game over") : "stopped", c.frames,
+                c.referee_commands, c.placements_sent, c.duplicate_frames, c.old_frames,
+                c.lost_frames, c.malformed);
     return over ? kExitOk : kExitCheckFailed;
   });
 }

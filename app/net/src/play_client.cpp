@@ -18,6 +18,15 @@ bool sameCommand(const sim::RefereeCommand& a, const sim::RefereeCommand& b) {
 
 }  // namespace
 
+bool swappedHalf(sim::Half h) {
+  return h == sim::Half::Second || h == sim::Half::OvertimeSecond;
+}
+
+bool lastHalf(sim::Half h) {
+  return h == sim::Half::Second || h == sim::Half::OvertimeSecond ||
+         h == sim::Half::PenaltyShootouts;
+}
+
 PlayClient::PlayClient(const PlayOptions& options, std::unique_ptr<sim::TeamPolicy> policy,
                        std::ostream& log)
     : options_(options),
@@ -47,17 +56,25 @@ void PlayClient::sendCommands(const sim::TeamCommands& c, std::optional<CommandT
 }
 
 sim::Team PlayClient::leagueLeftTeam() const {
-  switch (options_.side) {
-    case SideRule::Left:
-      return options_.team;
-    case SideRule::Right:
-      return other(options_.team);
-    case SideRule::Auto:
-      break;
+  sim::Team kickoff_left = sim::Team::Blue;  // SideRule::Auto
+  if (options_.side == SideRule::Left) kickoff_left = options_.team;
+  if (options_.side == SideRule::Right) kickoff_left = other(options_.team);
+  const bool swapped = options_.swap_at_half && swappedHalf(last_command_.half);
+  return swapped ? other(kickoff_left) : kickoff_left;
+}
+
+void PlayClient::noteSender(const Endpoint& from, std::optional<Endpoint>& first,
+                            const char* what) {
+  if (!first) {
+    first = from;
+    note(std::string(what) + " from " + from.str());
+  } else if (from != *first) {
+    if (counters_.strangers == 0) {
+      note(std::string(what) + " also from " + from.str() + " (first from " + first->str() +
+           "): another program sends to this port");
+    }
+    ++counters_.strangers;
   }
-  const bool second =
-      last_command_.half == sim::Half::Second || last_command_.half == sim::Half::OvertimeSecond;
-  return second ? sim::Team::Yellow : sim::Team::Blue;
 }
 
 void PlayClient::answerPlacement(const sim::RestartView& view, const sim::Observation& obs,
@@ -120,6 +137,12 @@ void PlayClient::processLeague(const sim::RefereeCommand& c) {
   }
   policy_->onReferee(viewOf(c, options_.team, left), obs);
   ++counters_.referee_commands;
+  if (c.foul == sim::Foul::Halt && lastHalf(c.half)) {
+    note("HALT in the " + std::string(sim::toString(c.half)) + ": the game is over");
+    counters_.halted = true;
+    game_over_ = true;
+    return;
+  }
   if (sim::needsPlacement(c.foul)) {
     const sim::Vec2 spot = sim::restartBallSpot(c, options_.field, left, last_frame_.ball.position);
     answerPlacement(sim::restartView(c, options_.team, left, spot), obs, left, std::nullopt);
@@ -230,6 +253,10 @@ bool PlayClient::takeVision(const Vision& v) {
     note("dropped a frame observed for the other team (check --vision)");
     return true;
   }
+  if (tag.before_game) {  // the server streams while it waits for the teams: say we are here
+    sendHello();
+    return true;
+  }
   if (tag.tick < last_tick_) {
     ++counters_.old_frames;
     return true;
@@ -244,6 +271,25 @@ bool PlayClient::takeVision(const Vision& v) {
   return true;
 }
 
+void PlayClient::sendHello() {
+  WirePacket hello;
+  for (int i = 0; i < sim::kRobotsPerTeam; ++i) {
+    hello.commands.push_back({static_cast<std::uint32_t>(i), options_.team, 0.0, 0.0});
+  }
+  hello.tag = CommandTag{0, true};
+  out_.sendTo(options_.commands, encodePacket(hello));
+}
+
+void PlayClient::drainReferee() {
+  Endpoint from;
+  while (!game_over_) {
+    const auto d = referee_.receive(&from);
+    if (!d) return;
+    noteSender(from, counters_.referee_from, "referee commands");
+    takeReferee(*d);
+  }
+}
+
 bool PlayClient::run(const std::atomic<bool>* stop) {
   double last_heard = wallNow();
   double last_hello = 0.0;
@@ -252,12 +298,7 @@ bool PlayClient::run(const std::atomic<bool>* stop) {
     if (stop && stop->load()) return false;
     const double now = wallNow();
     if (!heard && now - last_hello >= 0.1) {  // say we are here until the server answers
-      WirePacket hello;
-      for (int i = 0; i < sim::kRobotsPerTeam; ++i) {
-        hello.commands.push_back({static_cast<std::uint32_t>(i), options_.team, 0.0, 0.0});
-      }
-      hello.tag = CommandTag{0, true};
-      out_.sendTo(options_.commands, encodePacket(hello));
+      sendHello();
       last_hello = now;
     }
     if (options_.idle_exit > 0 && now - last_heard > options_.idle_exit) {
@@ -279,13 +320,20 @@ bool PlayClient::run(const std::atomic<bool>* stop) {
     }
     heard = true;
     last_heard = wallNow();
-    while (auto d = referee_.receive()) takeReferee(*d);
+    drainReferee();
     if (held_frame_ && held_frame_->tag->referee_commands <= next_referee_) {
       const Vision v = *held_frame_;
       held_frame_.reset();
       if (v.tag->tick > last_tick_) tickTagged(v);
     }
-    while (auto d = vision_.receive()) {
+    while (!game_over_) {
+      Endpoint from;
+      const auto d = vision_.receive(&from);
+      if (!d) break;
+      // Referee commands sent before this frame arrived before it: they come first.
+      drainReferee();
+      if (game_over_) break;
+      noteSender(from, counters_.vision_from, "vision");
       const auto v = decodeVision(*d);
       if (!v) {
         ++counters_.malformed;
@@ -298,7 +346,6 @@ bool PlayClient::run(const std::atomic<bool>* stop) {
           held_since_ = wallNow();
         }
       }
-      while (auto r = referee_.receive()) takeReferee(*r);
     }
   }
   return true;

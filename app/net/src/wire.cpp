@@ -274,6 +274,7 @@ std::string encodeVision(const WireFrame& f, const sim::FieldModel& field,
   t.set_blue_on_left(tag->left_team == sim::Team::Blue);
   t.set_referee_commands(tag->referee_commands);
   t.set_yellow(isYellow(tag->observer));
+  t.set_before_game(tag->before_game);
   return concat(env, &t);
 }
 
@@ -284,7 +285,7 @@ std::optional<Vision> decodeVision(const std::string& bytes) {
   Vision v{fromProto(env), std::nullopt};
   if (t.version() != 0) {
     v.tag = VisionTag{static_cast<std::int64_t>(t.tick()), leftOf(t.blue_on_left()),
-                      t.referee_commands(), teamOf(t.yellow())};
+                      t.referee_commands(), teamOf(t.yellow()), t.before_game()};
   }
   return v;
 }

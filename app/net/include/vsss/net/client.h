@@ -18,12 +18,21 @@
 
 namespace vsss::net {
 
-// Which goal the team defends when the server does not say (FIRASim, VSSReferee).
+// Which goal the team defends at kickoff when the server does not say (FIRASim, VSSReferee:
+// VSSRef_Command carries no side). vsss serve's tags say it on every datagram and always win.
 enum class SideRule : std::uint8_t {
-  Auto,   // blue defends -x in the first half, +x in the second (as vsss serve plays)
+  Auto,   // blue defends -x (the league's default, VSSReferee's blueIsLeftSide)
   Left,   // this team defends -x
   Right,  // this team defends +x
 };
+
+// True for the halves played at the other ends from the kickoff's when a referee swaps sides at
+// half time (--swap-at-half): the second half and the second half of overtime.
+bool swappedHalf(sim::Half h);
+// True when a HALT in this half ends the game (VSSReferee sends HALT when its last half ends):
+// the second half, the second half of overtime and the shoot-out. A HALT in another half is a
+// pause.
+bool lastHalf(sim::Half h);
 
 struct PlayOptions {
   sim::Team team = sim::Team::Blue;
@@ -33,6 +42,7 @@ struct PlayOptions {
   Endpoint placements{0x7f000001, 10004};  // send: VSSRef_Placement
   Reach reach;
   SideRule side = SideRule::Auto;
+  bool swap_at_half = false;  // the untagged referee swaps ends at half time (swappedHalf)
   double idle_exit = 0.0;     // s without any datagram before giving up; 0: never
   double referee_wait = 1.0;  // s a frame waits for referee datagrams it says came first
   double dt = 1.0 / 60.0;     // s per tick of vsss serve's frames
@@ -49,8 +59,12 @@ struct PlayCounters {
   std::int64_t referee_commands = 0;   // commands handed to the policy
   std::int64_t duplicate_referee = 0;  // repeats of a command already handled
   std::int64_t placements_sent = 0;
-  std::int64_t malformed = 0;      // datagrams that are not the port's message
-  std::int64_t referee_waits = 0;  // frames that gave up waiting for referee datagrams
+  std::int64_t malformed = 0;            // datagrams that are not the port's message
+  std::int64_t referee_waits = 0;        // frames that gave up waiting for referee datagrams
+  bool halted = false;                   // the game ended on the referee's HALT in its last half
+  std::optional<Endpoint> vision_from;   // the first sender of vision (the server bound to)
+  std::optional<Endpoint> referee_from;  // the first sender of referee commands
+  std::int64_t strangers = 0;  // datagrams from another address than that first sender (kept)
 };
 
 class PlayClient {
@@ -58,8 +72,8 @@ class PlayClient {
   PlayClient(const PlayOptions& options, std::unique_ptr<sim::TeamPolicy> policy,
              std::ostream& log);
 
-  // Plays until the server says the game is over (true), idle_exit passes or `stop` is set
-  // (false).
+  // Plays until the game is over (true: vsss serve's game-over tag, or the referee's HALT in the
+  // last half), idle_exit passes or `stop` is set (false).
   bool run(const std::atomic<bool>* stop = nullptr);
   const PlayCounters& counters() const { return counters_; }
 
@@ -67,6 +81,9 @@ class PlayClient {
   void note(const std::string& text);
   void sendCommands(const sim::TeamCommands& c, std::optional<CommandTag> tag);
   void takeReferee(const std::string& bytes);
+  void drainReferee();
+  void sendHello();  // before the game: the team is here (vsss serve binds its address)  // every
+                     // referee datagram waiting, in order
   void processTagged(const RefereeMessage& m);
   void processLeague(const sim::RefereeCommand& c);
   void answerPlacement(const sim::RestartView& view, const sim::Observation& obs, sim::Team left,
@@ -75,6 +92,7 @@ class PlayClient {
   void tickTagged(const Vision& v);
   void tickLeague(const WireFrame& f);
   sim::Team leagueLeftTeam() const;
+  void noteSender(const Endpoint& from, std::optional<Endpoint>& first, const char* what);
 
   PlayOptions options_;
   std::unique_ptr<sim::TeamPolicy> policy_;

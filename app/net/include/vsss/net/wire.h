@@ -60,6 +60,7 @@ struct VisionTag {
   sim::Team left_team = sim::Team::Blue;
   std::uint32_t referee_commands = 0;
   sim::Team observer = sim::Team::Blue;
+  bool before_game = false;  // the server waits for the teams (answer with a hello)
 };
 struct Vision {
   WireFrame frame;
