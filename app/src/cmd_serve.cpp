@@ -29,10 +29,14 @@ void printNetSummary(const net::NetCounters& c, const net::ServeRun& run, bool r
     const net::TeamLinkCounters& l = c.team[index(t)];
     std::printf("  %s: %" PRId64 " command packets, %" PRId64 " frame timeouts, %" PRId64
                 " placements (%" PRId64 " timed out, %" PRId64 " late), %" PRId64 " stale, %" PRId64
-                " resends, %" PRId64 " ticks stopped by --command-timeout\n",
+                " resends, %" PRId64 " ticks stopped by --command-timeout (%" PRId64 " stops)\n",
                 std::string(sim::toString(t)).c_str(), l.command_packets, l.frame_timeouts,
                 l.placements_received, l.placement_timeouts, l.late_placements, l.stale_packets,
-                l.resends, l.stopped_ticks);
+                l.resends, l.stopped_ticks, l.stops);
+    std::printf("    peer %s; %" PRId64 " packets from other addresses dropped%s%s\n",
+                l.peer ? l.peer->str().c_str() : "none (never heard)", l.strangers,
+                l.first_stranger ? ", the first from " : "",
+                l.first_stranger ? l.first_stranger->str().c_str() : "");
   }
   std::printf("  dropped: %" PRId64 " malformed, %" PRId64 " wrong team, %" PRId64
               " unknown robot, %" PRId64 " bad wheel speed, %" PRId64
@@ -55,15 +59,22 @@ int runServe(int argc, char** argv) {
     options.add_options()("referee",
                           "automatic, or none (GAME_ON throughout; replacements allowed)",
                           cxxopts::value<std::string>()->default_value("automatic"))(
-        "lockstep", "After each frame wait for every remote team's commands (the default)")(
+        "lockstep",
+        "After each frame wait for every remote team's commands (the default, except when one "
+        "client drives both teams: --blue-vision = --yellow-vision)")(
         "realtime", "60 frames per second of wall time, no waiting")(
         "frame-timeout", "Lockstep: s of wall time a frame waits for a team, in (0, 3600]",
         cxxopts::value<std::string>()->default_value("1"))(
         "placement-timeout", "s of wall time to wait for a team's placement, in (0, 3600]",
         cxxopts::value<std::string>()->default_value("1"))(
         "command-timeout",
-        "s of simulated time without commands after which a team's robots stop, in (0, 3600]",
-        cxxopts::value<std::string>())(
+        "s without commands (simulated or wall time) after which a team's robots stop and the "
+        "game stops waiting for it, in [0, 3600] (0: never)",
+        cxxopts::value<std::string>()->default_value("2"))(
+        "give-up",
+        "s without anything from a remote team after which the game is abandoned (exit 2), in "
+        "[0, 86400] (0: never)",
+        cxxopts::value<std::string>()->default_value("30"))(
         "connect-timeout", "s to wait for the remote teams before the game, in (0, 3600]",
         cxxopts::value<std::string>()->default_value("10"))(
         "commands", "Listen for Packet here",
@@ -96,14 +107,14 @@ int runServe(int argc, char** argv) {
     }
     constexpr NumberRange kTimeout{0.0, 3600.0, "s", true};
 
+    const std::array<bool, sim::kTeams> remote{blue == "remote", yellow == "remote"};
     net::ServeOptions net;
-    net.realtime = args.count("realtime") > 0;
     net.frame_timeout = flagNumber(args, "frame-timeout", kTimeout);
     net.placement_timeout = flagNumber(args, "placement-timeout", kTimeout);
     net.connect_timeout = flagNumber(args, "connect-timeout", kTimeout);
-    if (args.count("command-timeout")) {
-      net.command_timeout = flagNumber(args, "command-timeout", kTimeout);
-    }
+    const auto never = [](double s) { return s > 0 ? std::optional(s) : std::nullopt; };
+    net.command_timeout = never(flagNumber(args, "command-timeout", {0.0, 3600.0, "s"}));
+    net.give_up = never(flagNumber(args, "give-up", {0.0, 86400.0, "s"}));
     net.reach.multicast = args.count("multicast") > 0;
     net.reach.other_hosts = args.count("other-hosts") > 0;
     net.commands = net::parseEndpoint(args["commands"].as<std::string>(), "--commands");
@@ -119,6 +130,9 @@ int runServe(int argc, char** argv) {
       }
     }
     net.replacement_free = referee == "none";
+    // One client for both teams plays as FIRASim runs: in real time, unless --lockstep.
+    const bool one_client = net::Hub::oneClient(net, remote);
+    net.realtime = args.count("realtime") > 0 || (one_client && !args.count("lockstep"));
 
     sim::MatchConfig config = flags.config;
     config.referee.automatic = referee == "automatic";
@@ -128,7 +142,6 @@ int runServe(int argc, char** argv) {
     if (flags.record_path) record.emplace(*flags.record_path, "--record");
     net.first_left = config.first_left;
 
-    const std::array<bool, sim::kTeams> remote{blue == "remote", yellow == "remote"};
     // Built-in policies first: a misspelt name fails before any socket opens.
     std::unique_ptr<sim::TeamPolicy> policies[2];
     if (!remote[0]) policies[0] = makePolicy(blue);
@@ -141,10 +154,16 @@ int runServe(int argc, char** argv) {
     if (remote[0] || remote[1]) {
       std::fprintf(stderr, "vsss serve: commands on %s, placements on %s; waiting for %s\n",
                    net.commands.str().c_str(), net.placements.str().c_str(),
-                   remote[0] && remote[1] ? "both teams"
-                   : remote[0]            ? "blue"
-                                          : "yellow");
-      hub.waitForTeams();
+                   one_client               ? "one client for both teams"
+                   : remote[0] && remote[1] ? "both teams"
+                   : remote[0]              ? "blue"
+                                            : "yellow");
+      // The world before the kickoff, as the match will start it: streamed while waiting.
+      sim::World before(config.sim, config.field);
+      before.setLeftTeam(config.first_left);
+      before.place(config.start ? *config.start
+                                : sim::kickoffLineup(config.field, config.first_left));
+      hub.waitForTeams(before.state());
     }
     sim::Match match(config, std::move(policies[0]), std::move(policies[1]));
     const net::ServeRun run = net::serveMatch(match, hub);
@@ -152,11 +171,23 @@ int runServe(int argc, char** argv) {
     printMatchSummary(std::cout, run.result, blue, yellow);
     std::printf("state hash: %016" PRIx64 "\n", run.result.final_hash);
     printNetSummary(hub.counters(), run, net.realtime, remote);
+    const net::NetCounters& counters = hub.counters();
+    if (counters.gave_up) {
+      std::printf(
+          "abandoned: the %s team sent nothing for %.1f s (--give-up %g) at %.2f s of play\n",
+          std::string(sim::toString(*counters.gave_up)).c_str(), counters.gave_up_after,
+          *net.give_up, match.world().state().time);
+    }
     if (record) {
       match.recording()->save(record->temporary());
       record->commit();
       std::printf("recording: %s (%zu ticks)\n", flags.record_path->c_str(),
                   match.recording()->snapshots.size());
+    }
+    if (counters.gave_up) {
+      std::fprintf(stderr, "vsss serve: the game was abandoned: the %s team fell silent\n",
+                   std::string(sim::toString(*counters.gave_up)).c_str());
+      return kExitBadInput;
     }
     return kExitOk;
   });

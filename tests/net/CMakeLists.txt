@@ -1,7 +1,8 @@
 # The league's protocols, on 127.0.0.1 only (no multicast, no other address). Every test picks
 # its own free ports, so ctest -j2 runs do not collide.
 vsss_test(test_net LABEL net
-  SOURCES test_wire.cpp test_hub.cpp test_play_client.cpp
+  SOURCES test_wire.cpp test_hub.cpp test_play_client.cpp test_league_replay.cpp
+          test_serve_links.cpp
   LIBS vsss_net vsss_app Threads::Threads)
 
 # vsss serve + vsss play over loopback == vsss match, bit for bit (short games).
@@ -11,9 +12,13 @@ add_test(NAME "net: a lockstep loopback game equals the in-process game"
 add_test(NAME "net: a lockstep loopback game equals the in-process game with latency and noise"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/loopback_game.sh $<TARGET_FILE:vsss> 10
                  --duration 20 --latency 3 --vision-noise 0.005 --heading-noise 0.03)
+# A killed client costs the game at most its command timeout; a team that never comes ends it.
+add_test(NAME "net: a dead remote team stops, and a silent one ends the game with exit 2"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dead_client.sh $<TARGET_FILE:vsss>)
 set_tests_properties(
   "net: a lockstep loopback game equals the in-process game"
   "net: a lockstep loopback game equals the in-process game with latency and noise"
+  "net: a dead remote team stops, and a silent one ends the game with exit 2"
   PROPERTIES LABELS net)
 
 # The Python example client (examples/) needs Debian's python3-protobuf: find a python3 that

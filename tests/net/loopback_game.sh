@@ -24,7 +24,7 @@ trap cleanup EXIT
 "$vsss" serve --blue remote --yellow fsm --seed "$seed" "$@" \
   --commands "127.0.0.1:$cmd" --placements "127.0.0.1:$place" \
   --blue-vision "127.0.0.1:$vision" --blue-referee "127.0.0.1:$referee" \
-  --frame-timeout 20 --placement-timeout 20 > "$tmp/serve.txt" 2> "$tmp/serve.err" &
+  --frame-timeout 20 --placement-timeout 20 --command-timeout 20 > "$tmp/serve.txt" 2> "$tmp/serve.err" &
 server=$!
 "$vsss" play --team blue --policy bt --vision "127.0.0.1:$vision" --referee "127.0.0.1:$referee" \
   --commands "127.0.0.1:$cmd" --placements "127.0.0.1:$place" --idle-exit 60 \

@@ -95,6 +95,7 @@ Served serveShortGameOnce(const std::function<void(const net::Hub&)>& before, bo
   o.referee[0] = lossy ? referee->endpoint() : p.referee;
   o.frame_timeout = 10.0;  // generous under load: a timeout would change the game
   o.placement_timeout = 10.0;
+  o.command_timeout = 10.0;
   std::ostringstream log;
   net::Hub hub(o, {true, false}, {}, log);
   if (lossy) {
@@ -112,7 +113,7 @@ Served serveShortGameOnce(const std::function<void(const net::Hub&)>& before, bo
   config.seed = 4;
   config.referee.half_duration = 2.0;
   config.vision = {0.002, 0.01, 0};
-  hub.waitForTeams();
+  hub.waitForTeams(sim::WorldState{});
   sim::Match match(config, std::make_unique<net::RemoteTeam>(hub, sim::Team::Blue),
                    app::makePolicy("fsm"));
   const net::ServeRun run = net::serveMatch(match, hub);

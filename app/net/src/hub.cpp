@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include "vsss/net/server.h"
@@ -13,6 +14,10 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+double wallNow() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
 }
 
 bool finite(double v) {
@@ -43,18 +48,27 @@ Hub::Hub(const ServeOptions& options, std::array<bool, sim::kTeams> remote,
     checkReach(options.referee[index(t)], options.reach, "--" + team + "-referee");
   }
   for (const Endpoint& e : options.spectators) checkReach(e, options.reach, "--vision");
-  if (remote[0] && remote[1]) {
-    // Two programs on one machine cannot both listen on one unicast port.
-    if (options.vision[0] == options.vision[1] && !options.vision[0].multicast()) {
-      throw std::invalid_argument("--blue-vision and --yellow-vision are both " +
-                                  options.vision[0].str() + ": give each remote team its own port");
-    }
+  // Both teams remote with one vision destination: one program drives both (as a FIRASim client
+  // may), over one stream of untagged frames (two programs cannot listen on one unicast port).
+  one_client_ = oneClient(options, remote);
+  if (one_client_ && options.referee[0] != options.referee[1]) {
+    throw std::invalid_argument(
+        "--blue-vision and --yellow-vision are both " + options.vision[0].str() +
+        " (one client drives both teams) but --blue-referee and --yellow-referee differ: give "
+        "them the same port, or each team its own vision port");
+  }
+  if (remote[0] && remote[1] && !one_client_) {
     if (options.referee[0] == options.referee[1] && !options.referee[0].multicast()) {
       throw std::invalid_argument("--blue-referee and --yellow-referee are both " +
                                   options.referee[0].str() +
                                   ": give each remote team its own port");
     }
   }
+}
+
+bool Hub::oneClient(const ServeOptions& options, std::array<bool, sim::kTeams> remote) {
+  return remote[0] && remote[1] && options.vision[0] == options.vision[1] &&
+         !options.vision[0].multicast();
 }
 
 sim::Team Hub::leftTeam() const {
@@ -79,15 +93,34 @@ void Hub::drop(const std::string& what, std::int64_t& counter) {
   note("dropped " + what);
 }
 
-bool Hub::waitForTeams() {
+bool Hub::waitForTeams(const sim::WorldState& before) {
   const auto start = Clock::now();
+  constexpr double kFramePeriod = 1.0 / 60.0;  // s of wall time between frames while waiting
+  const WireFrame frame = frameOf(before, sim::Score{}, kFramePeriod);
+  const std::string spectator = encodeVision(frame, field_, std::nullopt);
+  std::array<std::string, sim::kTeams> tagged;
+  for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
+    tagged[index(t)] = encodeVision(frame, field_, VisionTag{0, before.left_team, 0, t, true});
+  }
+  double next_frame = 0.0;
   for (;;) {
     bool all = true;
     for (const Link& l : links_) all = all && (!l.remote || l.heard);
     if (all) return true;
-    const double left = options_.connect_timeout - since(start);
+    const double waited = since(start);
+    const double left = options_.connect_timeout - waited;
     if (left <= 0) break;
-    pump(std::min(left, 0.1));
+    if (waited >= next_frame) {  // FIRASim streams from the start: listen-first clients work
+      for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
+        if (one_client_ && t == sim::Team::Yellow) break;  // one stream for both teams
+        if (links_[index(t)].remote) {
+          send(options_.vision[index(t)], one_client_ ? spectator : tagged[index(t)]);
+        }
+      }
+      for (const Endpoint& e : options_.spectators) send(e, spectator);
+      next_frame += kFramePeriod;
+    }
+    pump(std::max(0.0, std::min(left, next_frame - waited)));
   }
   for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
     if (links_[index(t)].remote && !links_[index(t)].heard) {
@@ -95,6 +128,49 @@ bool Hub::waitForTeams() {
            << options_.connect_timeout << " s; starting anyway\n";
     }
   }
+  return false;
+}
+
+void Hub::attach(const sim::Match* match) {
+  match_ = match;
+  const double wall = wallNow();
+  for (Link& l : links_) {
+    l.last_heard = match ? match->world().state().time : 0.0;
+    l.last_heard_wall = wall;
+  }
+}
+
+double Hub::silence(const Link& l) const {
+  return std::max(now_ - l.last_heard, wallNow() - l.last_heard_wall);
+}
+
+bool Hub::fromPeer(sim::Team t, const Endpoint& from, const char* what) {
+  TeamLinkCounters& c = counters_.team[index(t)];
+  if (!c.peer) {
+    c.peer = from;
+    log_ << "vsss serve: the " << name(t) << " team is " << from.str() << " (its first " << what
+         << "); packets for it from other addresses are dropped\n";
+    return true;
+  }
+  if (from == *c.peer) return true;
+  // Team software may answer the referee from another socket than it commands from: the first
+  // placement from another address is taken as the team's, and from then on only that one.
+  if (std::string_view(what) == "placement") {
+    if (!c.placement_peer) {
+      c.placement_peer = from;
+      log_ << "vsss serve: the " << name(t) << " team places from " << from.str()
+           << " (it commands from " << c.peer->str() << ")\n";
+      return true;
+    }
+    if (from == *c.placement_peer) return true;
+  }
+  if (!c.first_stranger) {
+    c.first_stranger = from;
+    log_ << "vsss serve: dropped a " << what << " for the " << name(t) << " team from "
+         << from.str() << ": the team is " << c.peer->str()
+         << " (another program on these ports?); later ones are counted\n";
+  }
+  ++c.strangers;
   return false;
 }
 
@@ -133,11 +209,17 @@ void Hub::takePacket(const std::string& bytes, const Endpoint& from) {
       valid[index(c.team)].push_back(c);
     }
   }
+  if (one_client_) {
+    takeOneClientPacket(*packet, valid, from);
+    return;
+  }
   for (int t = 0; t < sim::kTeams; ++t) {
     if (valid[t].empty()) continue;
+    if (!fromPeer(static_cast<sim::Team>(t), from, "packet")) continue;
     Link& l = links_[t];
     l.heard = true;
-    if (packet->tag && packet->tag->hello) continue;  // before the game: nothing to apply
+    l.last_heard_wall = wallNow();
+    if (!match_ || (packet->tag && packet->tag->hello)) continue;  // before the game
     if (packet->tag && l.last_answer_tick >= 0 && packet->tag->answers_tick <= l.last_answer_tick) {
       if (packet->tag->answers_tick < l.last_answer_tick) ++counters_.team[t].stale_packets;
       continue;  // a duplicate, or overtaken by a newer answer
@@ -152,6 +234,28 @@ void Hub::takePacket(const std::string& bytes, const Endpoint& from) {
     }
   }
   if (packet->replace) replacements_.push_back(*packet->replace);
+}
+
+void Hub::takeOneClientPacket(const WirePacket& packet,
+                              const std::array<std::vector<WireCommand>, sim::kTeams>& valid,
+                              const Endpoint& from) {
+  // One program for both teams: any packet from it (commands for either team, a replacement)
+  // says it is there and answers the frame both teams wait for.
+  if (!fromPeer(sim::Team::Blue, from, "packet") || !fromPeer(sim::Team::Yellow, from, "packet")) {
+    return;
+  }
+  for (int t = 0; t < sim::kTeams; ++t) {
+    Link& l = links_[t];
+    l.heard = true;
+    l.last_heard_wall = wallNow();
+    if (!match_) continue;  // before the game
+    for (const WireCommand& c : valid[t]) l.in_force[c.id] = {c.left, c.right};
+    if (!valid[t].empty()) ++counters_.team[t].command_packets;
+    l.last_heard = now_;
+    l.stopped = false;
+    if (l.waiting_tick >= 0) l.answered = true;
+  }
+  if (packet.replace) replacements_.push_back(*packet.replace);
 }
 
 void Hub::takePlacement(const std::string& bytes, const Endpoint& from) {
@@ -170,8 +274,10 @@ void Hub::takePlacement(const std::string& bytes, const Endpoint& from) {
          counters_.wrong_team);
     return;
   }
+  if (!fromPeer(p->team, from, "placement")) return;
   Link& l = links_[index(p->team)];
   l.heard = true;
+  l.last_heard_wall = wallNow();
   if (!l.awaiting_placement || (p->answers_index && *p->answers_index != l.placement_index)) {
     ++counters_.team[index(p->team)].late_placements;
     return;
@@ -192,6 +298,18 @@ void Hub::flushReferee(sim::Team t, const std::optional<PlacementRequest>& reque
   if (l.queue.empty()) {
     if (!(request || game_over) || !l.last_sent) return;
     l.queue.push_back(*l.last_sent);  // the request rides on a copy of the last command
+  }
+  if (one_client_) {  // league datagrams, once for both teams (blue's queue sends them)
+    if (t == sim::Team::Blue) {
+      for (const Queued& q : l.queue) {
+        const std::string bytes = encodeReferee(RefereeMessage{q.command, std::nullopt}, field_);
+        send(options_.referee[index(t)], bytes);
+        l.unacked.push_back(bytes);
+      }
+    }
+    l.last_sent = l.queue.back();
+    l.queue.clear();
+    return;
   }
   for (std::size_t i = 0; i < l.queue.size(); ++i) {
     const bool last = i + 1 == l.queue.size();
@@ -227,10 +345,23 @@ std::optional<sim::TeamPlacement> Hub::placement(sim::Team t, const sim::Restart
   const sim::TeamFrame frame(t, left);
   PlacementRequest request{seenFromObservation(obs, t, left, &counters_.inexact_headings),
                            restart.foul, restart.ours, frame.point(restart.ball)};
-  pump(0);  // anything already waiting is not the answer to this request
-  l.awaiting_placement = true;
-  l.placement_reply.reset();
-  flushReferee(t, request, false);
+  // One client for both teams: blue's request was yellow's too, and yellow's answer may be here.
+  const bool shared = one_client_ && t == sim::Team::Yellow && shared_request_tick_ == obs.tick;
+  if (!shared) {
+    pump(0);  // anything already waiting is not the answer to this request
+    l.awaiting_placement = true;
+    l.placement_reply.reset();
+    if (one_client_) {
+      Link& y = links_[index(sim::Team::Yellow)];
+      y.awaiting_placement = true;
+      y.placement_reply.reset();
+      shared_request_tick_ = obs.tick;
+      flushReferee(sim::Team::Blue, request, false);
+      links_[index(sim::Team::Yellow)].queue.clear();
+    } else {
+      flushReferee(t, request, false);
+    }
+  }
 
   const auto start = Clock::now();
   double next_resend = options_.resend_interval;
@@ -287,30 +418,50 @@ sim::TeamCommands Hub::frame(sim::Team t, const sim::Observation& obs) {
   flushReferee(t, std::nullopt, false);
   pump(0);  // late and stale datagrams first: they are not this frame's answer
 
-  const Seen seen = seenFromObservation(obs, t, left, &counters_.inexact_headings);
-  l.last_vision = encodeVision(seen.frame, field_, VisionTag{obs.tick, left, l.referee_sent, t});
-  send(options_.vision[index(t)], l.last_vision);
-  ++c.frames_sent;
+  // One client: one untagged frame of the true state per tick (as FIRASim sends), sent and
+  // waited for with blue's turn; yellow's turn only applies its commands.
+  const bool shared_turn = one_client_ && t == sim::Team::Yellow;
+  if (one_client_ && !shared_turn) {
+    l.last_vision =
+        encodeVision(match_ ? frameOf(match_->world().state(), match_->referee().score(), obs.dt)
+                            : seenFromObservation(obs, t, left, &counters_.inexact_headings).frame,
+                     field_, std::nullopt);
+    send(options_.vision[index(t)], l.last_vision);
+    ++c.frames_sent;
+  } else if (!one_client_) {
+    const Seen seen = seenFromObservation(obs, t, left, &counters_.inexact_headings);
+    l.last_vision = encodeVision(seen.frame, field_, VisionTag{obs.tick, left, l.referee_sent, t});
+    send(options_.vision[index(t)], l.last_vision);
+    ++c.frames_sent;
+  }
+  const bool wait = one_client_ ? !shared_turn && !(l.stopped && links_[1].stopped) : !l.stopped;
 
-  if (!options_.realtime && !l.stopped) {
+  if (shared_turn) {
+    pump(0);
+  } else if (!options_.realtime && wait) {
     l.waiting_tick = obs.tick;
     l.answered = false;
     const auto start = Clock::now();
+    // A silent team costs at most its command timeout in all, not a frame timeout per tick.
+    double budget = options_.frame_timeout;
+    if (options_.command_timeout) {
+      budget = std::min(budget, std::max(0.0, *options_.command_timeout - silence(l)) + 1e-3);
+    }
     double next_resend = options_.resend_interval;
     while (!l.answered) {
       const double waited = since(start);
-      if (waited >= options_.frame_timeout) break;
+      if (waited >= budget) break;
       if (waited >= next_resend) {
         resend(t, true);
         next_resend += options_.resend_interval;
       }
-      pump(std::min(options_.frame_timeout, next_resend) - waited);
+      pump(std::min(budget, next_resend) - waited);
     }
     l.waiting_tick = -1;
     if (!l.answered) {
       ++c.frame_timeouts;
       note(std::string("no commands from the ") + name(t) + " team for tick " +
-           std::to_string(obs.tick) + " within " + std::to_string(options_.frame_timeout) +
+           std::to_string(obs.tick) + " within " + std::to_string(budget) +
            " s: its last commands stay in force");
     } else {
       l.unacked.clear();
@@ -320,10 +471,19 @@ sim::TeamCommands Hub::frame(sim::Team t, const sim::Observation& obs) {
     l.unacked.clear();
   }
 
-  if (options_.command_timeout && obs.time - l.last_heard > *options_.command_timeout + 1e-9) {
+  const double quiet = silence(l);
+  if (options_.give_up && quiet > *options_.give_up && !counters_.gave_up) {
+    counters_.gave_up = t;
+    counters_.gave_up_after = quiet;
+    log_ << "vsss serve: the " << name(t) << " team has sent nothing for " << quiet
+         << " s (--give-up " << *options_.give_up << "): the game is abandoned\n";
+  }
+  if (options_.command_timeout && quiet > *options_.command_timeout + 1e-9) {
     if (!l.stopped) {
-      log_ << "vsss serve: the " << name(t) << " team has sent no commands for "
-           << *options_.command_timeout << " s: its robots stop\n";
+      log_ << "vsss serve: the " << name(t) << " team has sent no commands for " << quiet
+           << " s (--command-timeout " << *options_.command_timeout
+           << "): its robots stop and the game goes on without waiting for it\n";
+      ++c.stops;
     }
     l.stopped = true;
     ++c.stopped_ticks;
@@ -406,7 +566,7 @@ ServeRun serveMatch(sim::Match& match, Hub& hub) {
     return origin + std::chrono::duration_cast<Clock::duration>(
                         std::chrono::duration<double>(static_cast<double>(k) * dt));
   };
-  while (!match.finished()) {
+  while (!match.finished() && !hub.gaveUp()) {
     if (hub.options().realtime) {
       const auto due = frameTime(run.frames);
       const auto now = Clock::now();

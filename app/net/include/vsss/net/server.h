@@ -30,7 +30,11 @@ struct ServeOptions {
   double frame_timeout = 1.0;      // s of wall time a lockstep frame waits for a team
   double placement_timeout = 1.0;  // s of wall time to wait for a team's placement
   double resend_interval = 0.05;   // s: while waiting, frames and referee datagrams are resent
-  std::optional<double> command_timeout;   // s of simulated time: a silent team's robots stop
+  // s of silence (simulated or wall time, whichever is longer) after which a team's robots stop
+  // and the game stops waiting for it; nullopt: never.
+  std::optional<double> command_timeout = 2.0;
+  // s of silence (as above) after which the game is abandoned; nullopt: never.
+  std::optional<double> give_up = 30.0;
   double connect_timeout = 10.0;           // s to wait for each remote team before the game
   sim::Team first_left = sim::Team::Blue;  // as MatchConfig::first_left
   bool replacement_free = false;           // --referee none: replacements are taken at any time
@@ -46,7 +50,12 @@ struct TeamLinkCounters {
   std::int64_t stale_packets = 0;    // answers to an older frame than one already applied
   std::int64_t late_placements = 0;  // placements when none was asked for (or too late)
   std::int64_t stopped_ticks = 0;    // ticks the command timeout held the robots still
+  std::int64_t stops = 0;            // times the command timeout stopped the robots
   std::int64_t resends = 0;
+  std::optional<Endpoint> peer;            // the address the team's first packet came from
+  std::optional<Endpoint> placement_peer;  // placements from another address than peer
+  std::int64_t strangers = 0;              // packets for this team from other addresses (dropped)
+  std::optional<Endpoint> first_stranger;
 };
 
 struct NetCounters {
@@ -61,6 +70,8 @@ struct NetCounters {
   std::int64_t replacements_invalid = 0;  // overlapping bodies, outside the field, bad values
   int inexact_headings = 0;  // observation headings the world frame could not carry exactly
   std::array<TeamLinkCounters, sim::kTeams> team{};
+  std::optional<sim::Team> gave_up;  // the team whose silence ended the game (--give-up)
+  double gave_up_after = 0.0;        // s of silence then
 };
 
 // rad/s. Wheel commands beyond this are taken as garbage and dropped; within it the world clamps
@@ -74,12 +85,20 @@ class Hub {
       const sim::FieldModel& field, std::ostream& log);
 
   bool remote(sim::Team t) const { return links_[index(t)].remote; }
+  // Both teams remote with the same vision destination: one client drives both teams over one
+  // stream of untagged frames (the true state) and one of untagged referee commands.
+  static bool oneClient(const ServeOptions& options, std::array<bool, sim::kTeams> remote);
+  bool oneClient() const { return one_client_; }
   const ServeOptions& options() const { return options_; }
-  // Waits until every remote team has sent something, up to connect_timeout. False if one is
-  // still silent (the game may start anyway: lockstep resends until it answers).
-  bool waitForTeams();
-  // Once the match exists (before that, first_left tells the sides).
-  void attach(const sim::Match* match) { match_ = match; }
+  // Waits until every remote team has sent something, up to connect_timeout, sending each of
+  // them (and the spectators) a frame of `before` every 1/60 s meanwhile, as FIRASim streams
+  // from the start: clients that wait for vision before they speak find the server. False if
+  // one is still silent (the game starts anyway; its silence counts from the kickoff).
+  bool waitForTeams(const sim::WorldState& before);
+  // Once the match exists (before that, first_left tells the sides). Silence counts from here.
+  void attach(const sim::Match* match);
+  // True once a team has been silent for give_up: the game should end (counters().gave_up).
+  bool gaveUp() const { return counters_.gave_up.has_value(); }
 
   // What RemoteTeam forwards.
   void onReferee(sim::Team t, const sim::RefereeView& view, const sim::Observation& obs);
@@ -108,6 +127,7 @@ class Hub {
     sim::TeamCommands in_force{};  // a robot's last command stays in force
     bool heard = false;            // anything received from this team yet
     double last_heard = 0.0;       // s simulated, when commands last arrived
+    double last_heard_wall = 0.0;  // s of wall time (steady clock), when they last arrived
     bool stopped = false;          // the command timeout holds the robots still
     std::int64_t last_answer_tick = -1;
     std::int64_t waiting_tick = -1;  // the lockstep frame waited for
@@ -124,8 +144,13 @@ class Hub {
 
   sim::Team leftTeam() const;
   void pump(double timeout_s);
+  double silence(const Link& l) const;  // s: the longer of simulated and wall time
+  bool fromPeer(sim::Team t, const Endpoint& from, const char* what);
   void takePacket(const std::string& bytes, const Endpoint& from);
   void takePlacement(const std::string& bytes, const Endpoint& from);
+  void takeOneClientPacket(const WirePacket& packet,
+                           const std::array<std::vector<WireCommand>, sim::kTeams>& valid,
+                           const Endpoint& from);
   void flushReferee(sim::Team t, const std::optional<PlacementRequest>& request, bool game_over);
   void resend(sim::Team t, bool with_vision);
   void note(const std::string& text);
@@ -145,6 +170,8 @@ class Hub {
   const sim::Match* match_ = nullptr;
   double now_ = 0.0;  // s, simulated time of the last observation handled
   std::vector<WireReplacement> replacements_;
+  bool one_client_ = false;
+  std::int64_t shared_request_tick_ = -1;  // one client: the tick of the last placement request
   NetCounters counters_;
   int logged_ = 0;
 };
