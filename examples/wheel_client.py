@@ -54,10 +54,21 @@ def main():
     ap.add_argument("--idle-exit", type=float, default=10.0, help="s without a datagram")
     args = ap.parse_args()
     sys.path.insert(0, args.proto)
-    import packet_pb2
-    import vssref_command_pb2
-    import vssref_common_pb2
-    import vssref_placement_pb2
+    try:
+        import google.protobuf  # noqa: F401
+    except ImportError:
+        sys.exit("wheel_client.py: this python3 (%s) has no protobuf module: install Debian's "
+                 "python3-protobuf (apt-get install python3-protobuf) and run it with "
+                 "/usr/bin/python3, or pip install protobuf" % sys.executable)
+    try:
+        import packet_pb2
+        import vssref_command_pb2
+        import vssref_common_pb2
+        import vssref_placement_pb2
+    except ImportError as e:
+        sys.exit("wheel_client.py: %s: --proto %s must hold the *_pb2.py modules the build "
+                 "writes (build/release/python), or run: protoc -I app/net/proto "
+                 "--python_out=DIR app/net/proto/*.proto" % (e, args.proto))
 
     yellow = args.team == "yellow"
     vision = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
