@@ -8,7 +8,7 @@ Outside GAME_ON it sends zeros; for each restart it sends an empty placement (th
 default). Needs Debian's python3-protobuf and the *_pb2.py modules that the build generates
 (build/release/python), or: protoc -I app/net/proto --python_out=DIR app/net/proto/*.proto
 
-  python3 examples/wheel_client.py --team blue --proto build/release/python
+  /usr/bin/python3 examples/wheel_client.py --team blue --proto build/release/python
 """
 import argparse
 import math

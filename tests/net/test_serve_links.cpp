@@ -241,3 +241,61 @@ TEST_CASE("serve: one client drives both teams over one vision stream, with repl
   CHECK(s.robot(sim::Team::Blue, 0).wheel_left > 25.0);
   CHECK(s.robot(sim::Team::Yellow, 0).wheel_left < -15.0);
 }
+
+TEST_CASE("serve: one client for both teams answers the automatic referee for both") {
+  net::UdpSocket vision = net::UdpSocket::listen(loopback(0), "test vision");
+  net::UdpSocket referee = net::UdpSocket::listen(loopback(0), "test referee");
+  net::ServeOptions o;
+  o.commands = loopback(0);
+  o.placements = loopback(0);
+  o.vision = {vision.local(), vision.local()};
+  o.referee = {referee.local(), referee.local()};
+  o.frame_timeout = 5.0;
+  o.placement_timeout = 5.0;
+  o.command_timeout = 5.0;
+  std::ostringstream log;
+  net::Hub hub(o, {true, true}, {}, log);
+  std::atomic<bool> stop{false};
+  std::atomic<int> tagged{0};
+  std::atomic<int> restarts{0};
+  std::thread client([&] {  // one socket: commands for both teams, a placement from each
+    const net::UdpSocket out = net::UdpSocket::sender();
+    while (!stop) {
+      if (net::waitReadable({&vision, &referee}, 0.01).empty()) continue;
+      while (auto d = referee.receive()) {
+        const auto m = net::decodeReferee(*d);
+        if (!m || m->tag) ++tagged;
+        if (!m || !sim::needsPlacement(m->command.foul)) continue;
+        ++restarts;
+        for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
+          net::WirePlacement p;  // no robots: the referee's default
+          p.team = t;
+          out.sendTo(hub.placementsEndpoint(), net::encodePlacement(p));
+        }
+      }
+      while (auto d = vision.receive()) {
+        net::WirePacket p = spin(sim::Team::Blue, std::nullopt);
+        for (std::uint32_t i = 0; i < 3; ++i) p.commands.push_back({i, sim::Team::Yellow, 0, 0});
+        out.sendTo(hub.commandsEndpoint(), net::encodePacket(p));
+      }
+    }
+  });
+  CHECK(hub.waitForTeams(sim::WorldState{}));
+  sim::MatchConfig config;
+  config.referee.half_duration = 1.0;
+  sim::Match match(config, std::make_unique<net::RemoteTeam>(hub, sim::Team::Blue),
+                   std::make_unique<net::RemoteTeam>(hub, sim::Team::Yellow));
+  const net::ServeRun run = net::serveMatch(match, hub);
+  stop = true;
+  client.join();
+  INFO(log.str());
+  CHECK(run.result.finished);
+  CHECK(tagged == 0);    // the league's commands, once for both teams
+  CHECK(restarts >= 2);  // the kickoffs of both halves (a resent command is answered again)
+  const net::NetCounters& c = hub.counters();
+  for (int t = 0; t < 2; ++t) {
+    CHECK(c.team[t].placements_received >= 2);
+    CHECK(c.team[t].placement_timeouts == 0);
+    CHECK(c.team[t].frame_timeouts == 0);
+  }
+}
