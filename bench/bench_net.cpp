@@ -74,7 +74,7 @@ Run served(double play, bool blue_remote, bool yellow_remote) {
     clients.push_back(std::make_unique<net::PlayClient>(p, app::makePolicy(names[t]), client_log));
   }
   for (auto& c : clients) threads.emplace_back([&c] { c->run(); });
-  hub.waitForTeams();
+  hub.waitForTeams(sim::WorldState{});  // streams this frozen frame while it waits
   std::unique_ptr<sim::TeamPolicy> policies[2];
   for (int t = 0; t < 2; ++t) {
     policies[t] = remote[t] ? std::unique_ptr<sim::TeamPolicy>(

@@ -68,8 +68,8 @@ int runServe(int argc, char** argv) {
         "placement-timeout", "s of wall time to wait for a team's placement, in (0, 3600]",
         cxxopts::value<std::string>()->default_value("1"))(
         "command-timeout",
-        "s without commands (simulated or wall time) after which a team's robots stop and the "
-        "game stops waiting for it, in [0, 3600] (0: never)",
+        "s without commands (simulated, or wall time waited for the team) after which its robots "
+        "stop and the game stops waiting for it, in [0, 3600] (0: never)",
         cxxopts::value<std::string>()->default_value("2"))(
         "give-up",
         "s without anything from a remote team after which the game is abandoned (exit 2), in "

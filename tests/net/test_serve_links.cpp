@@ -299,3 +299,45 @@ TEST_CASE("serve: one client for both teams answers the automatic referee for bo
     CHECK(c.team[t].frame_timeouts == 0);
   }
 }
+
+TEST_CASE("serve: waiting for a dead team does not count as the live team's silence") {
+  net::UdpSocket blue_vision = net::UdpSocket::listen(loopback(0), "test blue vision");
+  net::UdpSocket yellow_vision = net::UdpSocket::listen(loopback(0), "test yellow vision");
+  net::ServeOptions o;
+  o.commands = loopback(0);
+  o.placements = loopback(0);
+  o.vision = {blue_vision.local(), yellow_vision.local()};
+  o.referee = {loopback(9), loopback(13)};  // nobody listens (discard, daytime)
+  o.frame_timeout = 1.0;
+  o.command_timeout = 0.3;
+  std::ostringstream log;
+  net::Hub hub(o, {true, true}, {}, log);
+  REQUIRE_FALSE(hub.oneClient());
+  sim::Match match(noReferee(), std::make_unique<net::RemoteTeam>(hub, sim::Team::Blue),
+                   std::make_unique<net::RemoteTeam>(hub, sim::Team::Yellow));
+  hub.attach(&match);
+  std::atomic<bool> stop{false};
+  std::thread blue([&] {  // answers every frame; yellow never says anything
+    const net::UdpSocket out = net::UdpSocket::sender();
+    while (!stop) {
+      if (net::waitReadable({&blue_vision}, 0.01).empty()) continue;
+      while (auto d = blue_vision.receive()) {
+        const auto v = net::decodeVision(*d);
+        if (!v || !v->tag) continue;
+        out.sendTo(hub.commandsEndpoint(), net::encodePacket(spin(sim::Team::Blue, v->tag->tick)));
+      }
+    }
+  });
+  for (int k = 0; k < 60; ++k) {
+    hub.beforeStep(match);
+    match.step();
+  }
+  stop = true;
+  blue.join();
+  INFO(log.str());
+  const net::NetCounters& c = hub.counters();
+  CHECK(c.team[1].stops == 1);
+  CHECK(c.team[0].stops == 0);  // the 0.3 s spent on yellow was not blue's silence
+  CHECK(c.team[0].frame_timeouts == 0);
+  CHECK(match.world().state().robot(sim::Team::Blue, 0).wheel_left > 25.0);
+}

@@ -16,10 +16,6 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-double wallNow() {
-  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
-
 bool finite(double v) {
   return std::isfinite(v);
 }
@@ -133,15 +129,14 @@ bool Hub::waitForTeams(const sim::WorldState& before) {
 
 void Hub::attach(const sim::Match* match) {
   match_ = match;
-  const double wall = wallNow();
   for (Link& l : links_) {
     l.last_heard = match ? match->world().state().time : 0.0;
-    l.last_heard_wall = wall;
+    l.waited = 0.0;
   }
 }
 
 double Hub::silence(const Link& l) const {
-  return std::max(now_ - l.last_heard, wallNow() - l.last_heard_wall);
+  return std::max(now_ - l.last_heard, l.waited);
 }
 
 bool Hub::fromPeer(sim::Team t, const Endpoint& from, const char* what) {
@@ -218,7 +213,7 @@ void Hub::takePacket(const std::string& bytes, const Endpoint& from) {
     if (!fromPeer(static_cast<sim::Team>(t), from, "packet")) continue;
     Link& l = links_[t];
     l.heard = true;
-    l.last_heard_wall = wallNow();
+    l.waited = 0.0;
     if (!match_ || (packet->tag && packet->tag->hello)) continue;  // before the game
     if (packet->tag && l.last_answer_tick >= 0 && packet->tag->answers_tick <= l.last_answer_tick) {
       if (packet->tag->answers_tick < l.last_answer_tick) ++counters_.team[t].stale_packets;
@@ -247,7 +242,7 @@ void Hub::takeOneClientPacket(const WirePacket& packet,
   for (int t = 0; t < sim::kTeams; ++t) {
     Link& l = links_[t];
     l.heard = true;
-    l.last_heard_wall = wallNow();
+    l.waited = 0.0;
     if (!match_) continue;  // before the game
     for (const WireCommand& c : valid[t]) l.in_force[c.id] = {c.left, c.right};
     if (!valid[t].empty()) ++counters_.team[t].command_packets;
@@ -277,7 +272,7 @@ void Hub::takePlacement(const std::string& bytes, const Endpoint& from) {
   if (!fromPeer(p->team, from, "placement")) return;
   Link& l = links_[index(p->team)];
   l.heard = true;
-  l.last_heard_wall = wallNow();
+  l.waited = 0.0;
   if (!l.awaiting_placement || (p->answers_index && *p->answers_index != l.placement_index)) {
     ++counters_.team[index(p->team)].late_placements;
     return;
@@ -376,6 +371,7 @@ std::optional<sim::TeamPlacement> Hub::placement(sim::Team t, const sim::Restart
   }
   l.awaiting_placement = false;
   if (!l.placement_reply) {
+    l.waited += since(start);
     ++counters_.team[index(t)].placement_timeouts;
     note(std::string("no placement from the ") + name(t) + " team within " +
          std::to_string(options_.placement_timeout) + " s: it gets the referee's default");
@@ -459,6 +455,7 @@ sim::TeamCommands Hub::frame(sim::Team t, const sim::Observation& obs) {
     }
     l.waiting_tick = -1;
     if (!l.answered) {
+      l.waited += since(start);
       ++c.frame_timeouts;
       note(std::string("no commands from the ") + name(t) + " team for tick " +
            std::to_string(obs.tick) + " within " + std::to_string(budget) +

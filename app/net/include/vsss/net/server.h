@@ -30,8 +30,8 @@ struct ServeOptions {
   double frame_timeout = 1.0;      // s of wall time a lockstep frame waits for a team
   double placement_timeout = 1.0;  // s of wall time to wait for a team's placement
   double resend_interval = 0.05;   // s: while waiting, frames and referee datagrams are resent
-  // s of silence (simulated or wall time, whichever is longer) after which a team's robots stop
-  // and the game stops waiting for it; nullopt: never.
+  // s of silence (simulated time, or wall time spent waiting for the team, whichever is longer)
+  // after which a team's robots stop and the game stops waiting for it; nullopt: never.
   std::optional<double> command_timeout = 2.0;
   // s of silence (as above) after which the game is abandoned; nullopt: never.
   std::optional<double> give_up = 30.0;
@@ -127,8 +127,8 @@ class Hub {
     sim::TeamCommands in_force{};  // a robot's last command stays in force
     bool heard = false;            // anything received from this team yet
     double last_heard = 0.0;       // s simulated, when commands last arrived
-    double last_heard_wall = 0.0;  // s of wall time (steady clock), when they last arrived
-    bool stopped = false;          // the command timeout holds the robots still
+    double waited = 0.0;   // s of wall time spent waiting for it in vain since it was last heard
+    bool stopped = false;  // the command timeout holds the robots still
     std::int64_t last_answer_tick = -1;
     std::int64_t waiting_tick = -1;  // the lockstep frame waited for
     bool answered = false;
@@ -144,7 +144,9 @@ class Hub {
 
   sim::Team leftTeam() const;
   void pump(double timeout_s);
-  double silence(const Link& l) const;  // s: the longer of simulated and wall time
+  // s: the longer of simulated time since the team was last heard and wall time spent waiting
+  // for it in vain since then (a team is not silent while the server makes it wait for another).
+  double silence(const Link& l) const;
   bool fromPeer(sim::Team t, const Endpoint& from, const char* what);
   void takePacket(const std::string& bytes, const Endpoint& from);
   void takePlacement(const std::string& bytes, const Endpoint& from);
