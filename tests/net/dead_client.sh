@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A remote team that dies or never comes, end to end (docs/NETWORK.md, "Silent teams"):
-# 1. `vsss play` killed 1 s into a lockstep game of 20 s: its robots stop after --command-timeout
+# 1. `vsss play` killed early in a lockstep game of 300 s: its robots stop after --command-timeout
 #    and the game runs to full time at once (before, every remaining tick waited --frame-timeout:
-#    about 20 minutes here); 2. nobody ever connects: after --give-up the game is abandoned,
+#    hours); 2. nobody ever connects: after --give-up the game is abandoned,
 #    exit 2. 127.0.0.1 only. Usage: dead_client.sh VSSS
 set -euo pipefail
 vsss=$1
@@ -22,13 +22,15 @@ ports=(--commands "127.0.0.1:$cmd" --placements "127.0.0.1:$place"
 status=0
 
 start=$(date +%s)
-"$vsss" serve --blue remote --yellow fsm --seed 5 --duration 20 "${ports[@]}" \
+"$vsss" serve --blue remote --yellow fsm --seed 5 --duration 300 "${ports[@]}" \
   --command-timeout 1 --give-up 0 > "$tmp/serve.txt" 2> "$tmp/serve.err" &
 server=$!; pids+=($server)
 "$vsss" play --team blue --policy bt --vision "127.0.0.1:$vision" --referee "127.0.0.1:$referee" \
   --commands "127.0.0.1:$cmd" --placements "127.0.0.1:$place" > "$tmp/play.txt" 2>&1 &
 client=$!; pids+=($client)
-sleep 1
+# Once the game is under way (the team bound, some frames played), the client dies.
+for _ in $(seq 100); do grep -q 'the blue team is' "$tmp/serve.err" && break; sleep 0.1; done
+sleep 0.3
 kill "$client"
 wait "$server"
 took=$(( $(date +%s) - start ))

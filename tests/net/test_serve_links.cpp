@@ -128,6 +128,13 @@ TEST_CASE("serve: a dead team costs at most --command-timeout, then the game run
   CHECK(c.frame_timeouts <= 2);
   CHECK(match.world().state().robot(sim::Team::Blue, 0).wheel_left == 0.0);
   CHECK(log.str().find("its robots stop") != std::string::npos);
+  // Nor is a stopped team waited for at a restart (1 s --placement-timeout): it gets the default.
+  const sim::RefereeCommand kickoff{sim::Foul::Kickoff, sim::Team::Blue};
+  const auto placing = Clock::now();
+  CHECK_FALSE(hub.placement(sim::Team::Blue,
+                            sim::restartView(kickoff, sim::Team::Blue, sim::Team::Blue, {0, 0}),
+                            match.observe(sim::Team::Blue)));
+  CHECK(since(placing) < 0.5);
 }
 
 TEST_CASE("serve: after --give-up seconds of silence the game is abandoned") {

@@ -358,23 +358,30 @@ std::optional<sim::TeamPlacement> Hub::placement(sim::Team t, const sim::Restart
     }
   }
 
+  // A silent team costs at most its command timeout, placements included: a stopped team is
+  // not waited for (the request is sent: a team that comes back answers the next one).
+  double budget = l.stopped ? 0.0 : options_.placement_timeout;
+  if (options_.command_timeout) {
+    budget = std::min(budget, std::max(0.0, *options_.command_timeout - silence(l)));
+  }
   const auto start = Clock::now();
   double next_resend = options_.resend_interval;
   while (!l.placement_reply) {
     const double waited = since(start);
-    if (waited >= options_.placement_timeout) break;
+    if (waited >= budget) break;
     if (waited >= next_resend) {
       resend(t, false);
       next_resend += options_.resend_interval;
     }
-    pump(std::min(options_.placement_timeout, next_resend) - waited);
+    pump(std::min(budget, next_resend) - waited);
   }
+  if (budget < options_.placement_timeout) pump(0);  // an answer already here still counts
   l.awaiting_placement = false;
   if (!l.placement_reply) {
     l.waited += since(start);
     ++counters_.team[index(t)].placement_timeouts;
     note(std::string("no placement from the ") + name(t) + " team within " +
-         std::to_string(options_.placement_timeout) + " s: it gets the referee's default");
+         std::to_string(budget) + " s: it gets the referee's default");
     return std::nullopt;
   }
   ++counters_.team[index(t)].placements_received;
