@@ -179,10 +179,20 @@ TEST_CASE("serve: a team is bound to its first address; strangers are dropped an
     hub.beforeStep(match);
     match.step();
   }
+  // Placements: the team's own (not asked for: late), then a stranger's, which is dropped.
+  net::WirePlacement placed;
+  placed.team = sim::Team::Blue;
+  team.sendTo(hub.placementsEndpoint(), net::encodePlacement(placed));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  hub.beforeStep(match);
+  stranger.sendTo(hub.placementsEndpoint(), net::encodePlacement(placed));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  hub.beforeStep(match);
   const net::TeamLinkCounters& c = hub.counters().team[0];
   REQUIRE(c.peer);
   CHECK(*c.peer == team.local());
-  CHECK(c.strangers == 3);
+  CHECK(c.late_placements == 1);
+  CHECK(c.strangers == 3 + 1);
   REQUIRE(c.first_stranger);
   CHECK(*c.first_stranger == stranger.local());
   CHECK(match.world().state().robot(sim::Team::Blue, 0).wheel_left > 25.0);  // still spinning

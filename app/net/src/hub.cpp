@@ -147,10 +147,15 @@ bool Hub::fromPeer(sim::Team t, const Endpoint& from, const char* what) {
          << "); packets for it from other addresses are dropped\n";
     return true;
   }
-  if (from == *c.peer) return true;
-  // Team software may answer the referee from another socket than it commands from: the first
-  // placement from another address is taken as the team's, and from then on only that one.
-  if (std::string_view(what) == "placement") {
+  const bool placement = std::string_view(what) == "placement";
+  if (from == *c.peer) {
+    if (placement && !c.placement_peer) c.placement_peer = from;  // it places from here too
+    return true;
+  }
+  // Team software may answer the referee from another socket than it commands from: unless the
+  // team has placed from its own address, the first placement from another address is taken as
+  // the team's, and from then on only that one.
+  if (placement) {
     if (!c.placement_peer) {
       c.placement_peer = from;
       log_ << "vsss serve: the " << name(t) << " team places from " << from.str()
