@@ -32,3 +32,7 @@ vsss_target_defaults(bench_keeper_battery)
 add_executable(bench_attack_battery bench_attack_battery.cpp)
 target_link_libraries(bench_attack_battery PRIVATE vsss_app)
 vsss_target_defaults(bench_attack_battery)
+
+add_executable(bench_reach_battery bench_reach_battery.cpp)
+target_link_libraries(bench_reach_battery PRIVATE vsss_app)
+vsss_target_defaults(bench_reach_battery)

@@ -77,6 +77,18 @@ double areaSpeedLimit(const sim::FieldModel& f, sim::Side side, Vec2 p, Vec2 dir
   return std::sqrt(2.0 * brake * std::max(0.0, gap - 0.02)) + 0.05;
 }
 
+// `p`, or the nearest point toward the field's centre where a robot's centre keeps `margin`
+// from every wall (the field is convex, so the way to the centre stays inside it).
+Vec2 insideField(const sim::FieldModel& f, Vec2 p, double margin) {
+  Vec2 q{std::clamp(p.x, -(f.halfLength() - margin), f.halfLength() - margin),
+         std::clamp(p.y, -(f.halfWidth() - margin), f.halfWidth() - margin)};
+  for (int i = 0; i < 40 && !f.contains(q, margin); ++i) q = q * 0.98;
+  return q;
+}
+
+// Radius of a golf ball (rulebook), m: the ball model is not part of the observation.
+constexpr double kBallRadius = 0.02135;
+
 }  // namespace
 
 Vec2 Behaviours::keepOutOfOwnArea(Vec2 p, const sim::FieldModel& f) const {
@@ -198,6 +210,26 @@ std::optional<RobotAction> Behaviours::spinKick(const Context& c, Vec2 direction
   return RobotAction{{-spin, spin}, c.obs.ball.position};
 }
 
+std::optional<double> Behaviours::shotCrossing(const Context& c, double line_x) const {
+  const auto& ball = c.obs.ball;
+  const Vec2 v = ball.velocity;
+  if (v.x > -p_.keeper_shot_speed || ball.position.x <= line_x) return std::nullopt;
+  // Where the ball's straight path, banked off the side walls, is at x.
+  const double wall = c.field.halfWidth() - kBallRadius;
+  const auto at = [&](double x) {
+    double y = ball.position.y + v.y * (x - ball.position.x) / v.x;
+    for (int i = 0; i < 3; ++i) {
+      if (y > wall) y = 2 * wall - y;
+      if (y < -wall) y = -2 * wall - y;
+    }
+    return y;
+  };
+  if ((line_x - ball.position.x) / v.x > p_.keeper_shot_horizon) return std::nullopt;
+  const double goal_x = c.field.goalCentre(sim::Side::Left).x;
+  if (std::abs(at(goal_x)) > c.field.goal_width / 2 + p_.keeper_shot_margin) return std::nullopt;
+  return at(line_x);
+}
+
 RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
   const auto& ball = c.obs.ball;
   const Vec2 goal = c.field.goalCentre(sim::Side::Left);
@@ -207,7 +239,8 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
     // keeper: clear it when it is within reach. A slow ball just outside it that no opponent
     // contests is the keeper's too (sweep): nobody else can get behind it.
     const Vec2 away = ball.position - goal;
-    if (auto kick = spinKick(c, away)) return *kick;
+    // Spin it to the wing on its side: a ball cleared to the middle comes straight back.
+    if (auto kick = spinKick(c, Vec2{0.3, ball.position.y >= 0 ? 1.0 : -1.0})) return *kick;
     // A slow ball left in the area is called stuck after 5 s: push it out, or, with an
     // attacker on it, block it.
     bool contested = false;
@@ -215,7 +248,10 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
       contested = contested || sim::distance(r.pose.position, ball.position) < p_.keeper_contest;
     }
     if (sim::norm(ball.velocity) < 0.3) {
-      const Vec2 out = away / std::max(1e-6, sim::norm(away));
+      // Out of the area forward, at most 45 degrees from the field's axis: pushed more
+      // sideways, a ball by the area's edge rolls along it.
+      const Vec2 lean{std::max(away.x, std::abs(away.y)), away.y};
+      const Vec2 out = lean / std::max(1e-6, sim::norm(lean));
       // Within the robot's reach: beside a wall the goal side of the ball can be behind it.
       const double reach_x = c.field.halfLength() - c.robot.size / 2 - 0.003;
       const double reach_y = c.field.width / 2 - c.robot.size / 2 - 0.003;
@@ -251,9 +287,15 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
   // Stand on the bisector of the angle the goal's posts make at the ball, which leaves equal
   // gaps either side; aim at where the ball will be keeper_lead ahead, to make up for the
   // keeper's own lag.
-  const Vec2 seen = ball.position + ball.velocity * p_.keeper_lead;
+  // A ball leaving our goal (after a save) is tracked where it is going, so the keeper leaves
+  // the post as the ball leaves.
+  const double lead = ball.velocity.x > 0.1 ? 0.3 : p_.keeper_lead;
+  const Vec2 seen = ball.position + ball.velocity * lead;
   double y = seen.y;
-  if (seen.x > line_x + 0.01) {
+  const std::optional<double> crossing = shotCrossing(c, line_x);
+  if (crossing) {
+    y = *crossing;
+  } else if (seen.x > line_x + 0.01) {
     const Vec2 post_a{goal.x, c.field.goal_width / 2}, post_b{goal.x, -c.field.goal_width / 2};
     const Vec2 d = (post_a - seen) / sim::distance(post_a, seen) +
                    (post_b - seen) / sim::distance(post_b, seen);
@@ -334,6 +376,9 @@ RobotAction Behaviours::pushBallTo(const Context& c, Vec2 aim, bool may_enter_th
   const Vec2 here = c.me.pose.position;
   const double to_ball = sim::distance(here, ball);
   if (auto back = unstick(c, may_enter_their_area)) return *back;
+  if (c.field.signedDistanceInside(c.ball) < p_.wall_zone || reachStalled(c)) {
+    return straightApproach(c, aim, may_enter_their_area);
+  }
   const double misalignment =
       std::abs(sim::wrapAngle(sim::angleOf(ball - here) - sim::angleOf(aim - ball)));
   Vec2 target = keepOutOfOwnArea(c.ball, c.field);
@@ -348,8 +393,97 @@ RobotAction Behaviours::pushBallTo(const Context& c, Vec2 aim, bool may_enter_th
               may_enter_their_area);
 }
 
+bool Behaviours::reachStalled(const Context& c) {
+  Reach& r = reach_[c.id];
+  const double now = c.obs.time;
+  const bool fresh = r.last >= 0 && now - r.last < 0.1;  // pushBallTo ran on the last ticks
+  r.last = now;
+  if (fresh && now < r.direct_until) return true;
+  const double d = sim::distance(c.me.pose.position, c.obs.ball.position);
+  const bool still = sim::norm(c.obs.ball.velocity) < 0.05;
+  if (!fresh || !still || d > p_.reach_radius || d < p_.kick_distance + 0.01) {
+    r.best = d;
+    r.best_at = now;
+    r.direct_until = -1.0;
+    return false;
+  }
+  if (d < r.best - p_.reach_progress) {
+    r.best = d;
+    r.best_at = now;
+    return false;
+  }
+  if (now - r.best_at < p_.reach_patience) return false;
+  r.direct_until = now + p_.reach_direct_time;
+  r.best = d;
+  r.best_at = now;
+  return true;
+}
+
+RobotAction Behaviours::straightApproach(const Context& c, Vec2 aim, bool may_enter_their_area) {
+  const Vec2 ball = c.ball, here = c.me.pose.position;
+  const double margin = c.robot.size / 2 + 0.008;  // m kept between a target and the walls
+  const Vec2 dir = (aim - ball) / std::max(1e-6, sim::distance(aim, ball));
+  const Vec2 across{-dir.y, dir.x};
+  const double behind = -sim::dot(here - ball, dir);     // > 0: on our side of the ball
+  const double lateral = sim::dot(here - ball, across);  // off the push line
+  const auto place = [&](Vec2 p) {
+    p = keepOutOfOwnArea(insideField(c.field, p, margin), c.field);
+    return may_enter_their_area ? p : keepOutOfTheirArea(p, c.field);
+  };
+  if (behind > 0.02 && std::abs(lateral) < 2 * p_.line_up + 0.2 * behind) {
+    // Behind it and nearly lined up: through the ball (a point past it, which steers the
+    // last centimetres onto the line).
+    return goTo(c, place(ball + dir * 0.10), std::nullopt, c.top_speed, false,
+                may_enter_their_area);
+  }
+  if (behind > 0.02) {
+    return goTo(c, place(ball - dir * p_.behind_gap), std::nullopt, c.top_speed, true,
+                may_enter_their_area);
+  }
+  // Beside or in front of it: past it on the robot's side (the other if that side is a wall).
+  double side = lateral >= 0 ? 1.0 : -1.0;
+  Vec2 pass = ball + across * (side * p_.side_gap) - dir * 0.03;
+  if (!c.field.contains(pass, margin)) {
+    const Vec2 other = ball - across * (side * p_.side_gap) - dir * 0.03;
+    if (c.field.contains(other, margin)) pass = other;
+  }
+  return goTo(c, place(pass), std::nullopt, c.top_speed, true, may_enter_their_area);
+}
+
+Vec2 Behaviours::openSide(const Context& c) const {
+  const Vec2 goal = c.their_goal;
+  // Their keeper: the opponent nearest their goal centre, if it stands near the goal mouth.
+  const sim::RobotState* keeper = nullptr;
+  for (const auto& r : c.obs.opponents) {
+    if (sim::distance(r.pose.position, goal) < 0.30 &&
+        (!keeper ||
+         sim::distance(r.pose.position, goal) < sim::distance(keeper->pose.position, goal))) {
+      keeper = &r;
+    }
+  }
+  const double ramp =
+      std::clamp((p_.aim_range - (goal.x - c.obs.ball.position.x)) / 0.15, 0.0, 1.0);
+  if (!keeper || ramp <= 0.0) return goal;
+  const double post = c.field.goal_width / 2, half = c.robot.size / 2;
+  const double ky = keeper->pose.position.y;
+  const double upper = post - (ky + half), lower = (ky - half) + post;  // gaps beside it, m
+  const double y = upper >= lower ? (ky + half + post) / 2 : (ky - half - post) / 2;
+  const double limit = post - p_.aim_post_margin;
+  return {goal.x, ramp * std::clamp(y, -limit, limit)};
+}
+
+Vec2 Behaviours::clearOfBall(const Context& c, Vec2 p) const {
+  const Vec2 ball = c.obs.ball.position;
+  if (sim::norm(c.obs.ball.velocity) > 0.3) return p;
+  const double d = sim::distance(p, ball);
+  if (d >= p_.ball_clearance) return p;
+  Vec2 out = d > 1e-6 ? (p - ball) / d : (c.me.pose.position - ball);
+  out = out / std::max(1e-6, sim::norm(out));
+  return insideField(c.field, ball + out * p_.ball_clearance, c.robot.size / 2 + 0.008);
+}
+
 RobotAction Behaviours::striker(const Context& c, bool may_enter_their_area) {
-  return pushBallTo(c, c.their_goal, may_enter_their_area);
+  return pushBallTo(c, openSide(c), may_enter_their_area);
 }
 
 RobotAction Behaviours::assistant(const Context& c) {
@@ -357,7 +491,7 @@ RobotAction Behaviours::assistant(const Context& c) {
   const double side = ball.y > 0 ? -1.0 : 1.0;  // toward the middle
   Vec2 target{std::clamp(ball.x - p_.assistant_back, -0.45, 0.45),
               std::clamp(ball.y + side * p_.assistant_side, -0.50, 0.50)};
-  target = keepOutOfTheirArea(keepOutOfOwnArea(target, c.field), c.field);
+  target = keepOutOfTheirArea(keepOutOfOwnArea(clearOfBall(c, target), c.field), c.field);
   if (sim::distance(c.me.pose.position, target) < 0.02) {
     return {drive_[c.id].face(c.me, sim::angleOf(ball - c.me.pose.position), c.robot), target};
   }
@@ -372,7 +506,8 @@ RobotAction Behaviours::fullback(const Context& c) {
     return pushBallTo(c, c.their_goal, false);
   }
   const Vec2 dir = (ball - goal) / std::max(1e-6, sim::distance(ball, goal));
-  Vec2 target = keepOutOfOwnArea(clearOfSweep(c, goal + dir * p_.fullback_radius), c.field);
+  Vec2 target =
+      keepOutOfOwnArea(clearOfBall(c, clearOfSweep(c, goal + dir * p_.fullback_radius)), c.field);
   target.y = std::clamp(target.y, -0.45, 0.45);
   if (sim::distance(c.me.pose.position, target) < 0.02) {
     return {drive_[c.id].face(c.me, sim::angleOf(ball - c.me.pose.position), c.robot), target};
@@ -383,7 +518,7 @@ RobotAction Behaviours::fullback(const Context& c) {
 RobotAction Behaviours::wingback(const Context& c) {
   const Vec2 ball = c.ball;
   if (ball.x > 0.25) {  // the ball is up the field: wait on its flank for the counter-attack
-    Vec2 target{0.0, ball.y >= 0 ? 0.35 : -0.35};
+    const Vec2 target = clearOfBall(c, {0.0, ball.y >= 0 ? 0.35 : -0.35});
     return goTo(c, target, std::nullopt, c.top_speed);
   }
   // Press from our side and push the ball up the flank it is on.
@@ -471,6 +606,49 @@ RobotAction Behaviours::unwedge(const Context& c, const RobotAction& wanted) {
   return {{v, v}, wanted.target};
 }
 
+RobotAction Behaviours::unjam(const Context& c, const RobotAction& wanted) {
+  Jam& j = jam_[c.id];
+  const double now = c.obs.time;
+  if (now < j.backoff_until) {
+    const double v = j.direction * 0.6 * c.robot.max_wheel_speed;
+    return {{v, v}, wanted.target};
+  }
+  const double forward = (wanted.wheels.left + wanted.wheels.right) / 2;  // rad/s asked for
+  // Told to drive or turn, and doing neither.
+  const bool pushing = std::max(std::abs(wanted.wheels.left), std::abs(wanted.wheels.right)) >
+                           0.25 * c.robot.max_wheel_speed &&
+                       sim::norm(c.me.velocity) < 0.03 && std::abs(c.me.angular_velocity) < 0.5;
+  bool touching = false;
+  if (pushing) {
+    touching = wallGapUpTo(c.field, c.me.pose, c.robot.size / 2, p_.jam_contact) < p_.jam_contact;
+    // Two cubes touch between face to face (one size apart) and corner to corner (size x 1.41).
+    const double near = c.robot.size * 1.2 + p_.jam_contact;
+    for (int i = 0; i < sim::kRobotsPerTeam && !touching; ++i) {
+      touching =
+          (i != c.id && sim::distance(c.obs.own[i].pose.position, c.me.pose.position) < near) ||
+          sim::distance(c.obs.opponents[i].pose.position, c.me.pose.position) < near;
+    }
+  }
+  if (!(pushing && touching)) {
+    j.since = -1.0;
+    return wanted;
+  }
+  if (j.since < 0) j.since = now;
+  if (now - j.since < p_.jam_time) return wanted;
+  j.since = -1.0;
+  j.backoff_until = now + p_.jam_backoff_time;
+  // Back the way it was not going; when it was only turning, along whichever end gains room
+  // from the walls.
+  const double half = c.robot.size / 2;
+  const bool driving = std::abs(forward) > 0.1 * c.robot.max_wheel_speed;
+  j.direction =
+      driving ? (forward > 0 ? -1.0 : 1.0)
+      : wallGap(c.field, c.me.pose, half, 0.01) >= wallGap(c.field, c.me.pose, half, -0.01) ? 1.0
+                                                                                            : -1.0;
+  const double v = j.direction * 0.6 * c.robot.max_wheel_speed;
+  return {{v, v}, wanted.target};
+}
+
 sim::TeamCommands Behaviours::act(const sim::Observation& obs, const RoleAssignment& roles) {
   sim::TeamCommands out{};
   targets_ = {};
@@ -521,6 +699,7 @@ sim::TeamCommands Behaviours::act(const sim::Observation& obs, const RoleAssignm
         break;
     }
     a = unwedge(c, a);
+    if (!isKeeper(roles[i])) a = unjam(c, a);
     out[i] = a.wheels;
     targets_[i] = a.target;
   }

@@ -60,6 +60,36 @@ struct BehaviourParams {
   double wedge_contact = 0.004;   // m between a corner and a wall that counts as touching
   double wedge_time = 0.05;       // s turning without turning before it counts as wedged
   double wedge_free_time = 0.20;  // s spent driving off the wall
+  // Reaching the ball. Within wall_zone of a wall (or a corner) the univector spirals would
+  // lead outside the field, so the robot goes straight to a point behind the ball instead (on
+  // its own side of the ball first when it is in front), then drives through it.
+  double wall_zone = 0.12;   // m between the ball's centre and the nearest wall
+  double behind_gap = 0.09;  // m behind the ball's centre where the straight approach lines up
+  double side_gap = 0.11;    // m beside the ball where it passes a ball it is in front of
+  double line_up = 0.03;     // m sideways off the push line that still counts as lined up
+  // A chaser that gets no nearer a still ball within its reach for reach_patience approaches it
+  // straight (as by a wall) for reach_direct_time.
+  double reach_patience = 1.0;     // s
+  double reach_progress = 0.03;    // m nearer that counts as progress
+  double reach_radius = 0.6;       // m: a ball this near is within reach
+  double reach_direct_time = 2.0;  // s
+  // Un-jamming: a field robot told to drive that touches a wall or a robot and has not moved
+  // for jam_time backs off (the other way) for jam_backoff_time.
+  double jam_time = 0.8;           // s
+  double jam_backoff_time = 0.35;  // s
+  double jam_contact = 0.012;      // m of a wall, or between two robots' bodies, that is touching
+  // Robots not sent to the ball keep this far from a slow ball, so they do not block it.
+  double ball_clearance = 0.18;  // m between their target and the ball's centre
+  // The keeper: a shot heading within keeper_shot_margin of the goal mouth, faster than
+  // keeper_shot_speed, is met where it will cross the keeper's line (its velocity extrapolated,
+  // banked off the side walls), not on the bisector of where the ball is now.
+  double keeper_shot_speed = 0.25;   // m/s toward our goal line
+  double keeper_shot_margin = 0.06;  // m outside the posts
+  double keeper_shot_horizon = 1.5;  // s: slower shots are tracked on the bisector
+  // The striker aims at the middle of the wider gap between their keeper and a post, this far
+  // in from the post at least, once the ball is within aim_range of their goal line.
+  double aim_post_margin = 0.05;  // m
+  double aim_range = 0.55;        // m
   UnivectorParams univector;
   DriveGains drive;
 };
@@ -84,6 +114,8 @@ class Behaviours {
  private:
   struct Context;
   RobotAction goalkeeper(const Context& c, double line_x);
+  // Where a shot heading for our goal will cross the keeper's line (y, m), or nullopt.
+  std::optional<double> shotCrossing(const Context& c, double line_x) const;
   RobotAction striker(const Context& c, bool may_enter_their_area);
   // Gets behind the ball and pushes it toward `aim`: drives straight through when lined up,
   // follows the univector field otherwise, slowing near the ball to follow its tight spirals.
@@ -92,6 +124,19 @@ class Behaviours {
   RobotAction fullback(const Context& c);
   RobotAction wingback(const Context& c);
   RobotAction penaltyKicker(const Context& c);
+  // Straight to a point behind the ball (passing beside it first when in front), then through
+  // it toward `aim`: the approach by walls and in corners, where the spirals would leave the
+  // field, and for a chaser that the spirals did not bring nearer a still ball.
+  RobotAction straightApproach(const Context& c, sim::Vec2 aim, bool may_enter_their_area);
+  // Whether the chaser has stopped getting nearer a still ball in its reach (then approaches
+  // straight for a while).
+  bool reachStalled(const Context& c);
+  // `wanted`, or, for a field robot pushing a wall or a robot without moving, a drive back.
+  RobotAction unjam(const Context& c, const RobotAction& wanted);
+  // Where the striker aims: the middle of the wider gap beside their keeper.
+  sim::Vec2 openSide(const Context& c) const;
+  // `p` moved out to ball_clearance from a slow ball, for robots not sent to it.
+  sim::Vec2 clearOfBall(const Context& c, sim::Vec2 p) const;
 
   // Drives to `target`, arriving along `approach` when given, around the other robots and,
   // unless the robot keeps goal, around our goal area (and theirs unless it may enter).
@@ -139,6 +184,19 @@ class Behaviours {
     double direction = 1.0;    // +1 drive forwards off the wall, -1 backwards
   };
   std::array<Wedge, sim::kRobotsPerTeam> wedge_;
+  struct Reach {
+    double best = 1e9;           // m, the nearest the robot got to the still ball
+    double best_at = -1.0;       // s when it got there
+    double last = -1.0;          // s of the last check (stale after a pause)
+    double direct_until = -1.0;  // s
+  };
+  std::array<Reach, sim::kRobotsPerTeam> reach_;
+  struct Jam {
+    double since = -1.0;          // s when the robot began pushing without moving, or -1
+    double backoff_until = -1.0;  // s
+    double direction = -1.0;      // wheel speed sign of the backing off
+  };
+  std::array<Jam, sim::kRobotsPerTeam> jam_;
   std::array<std::optional<sim::Vec2>, sim::kRobotsPerTeam> targets_;
 };
 
