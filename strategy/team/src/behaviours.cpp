@@ -77,6 +77,36 @@ double areaSpeedLimit(const sim::FieldModel& f, sim::Side side, Vec2 p, Vec2 dir
   return std::sqrt(2.0 * brake * std::max(0.0, gap - 0.02)) + 0.05;
 }
 
+// The smallest gap between the robot's corners and the field's walls (goal pockets included), m,
+// with the robot moved `shift` along its heading.
+double wallGap(const sim::FieldModel& f, const sim::Pose& pose, double half, double shift) {
+  const Vec2 axis = sim::unitFromAngle(pose.heading);
+  const Vec2 side{-axis.y, axis.x};
+  const Vec2 centre = pose.position + axis * shift;
+  double gap = 1e9;
+  for (double a : {-1.0, 1.0}) {
+    for (double b : {-1.0, 1.0}) {
+      gap = std::min(gap, f.signedDistanceInside(centre + axis * (a * half) + side * (b * half)));
+    }
+  }
+  return gap;
+}
+
+// wallGap when it may be at most `enough`; otherwise possibly only a lower bound above `enough`,
+// found from the centre alone (most calls: the robot is nowhere near a wall). The field holds the
+// octagon of its walls and corner triangles, no corner is farther than half * sqrt(2) from the
+// centre, and the 1e-9 m keeps the bound clear of rounding: comparisons with `enough` come out
+// as with the exact gap.
+double wallGapUpTo(const sim::FieldModel& f, const sim::Pose& pose, double half, double enough) {
+  const double ax = std::abs(pose.position.x), ay = std::abs(pose.position.y);
+  const double hx = f.halfLength(), hy = f.halfWidth();
+  const double inside =
+      std::min({hx - ax, hy - ay, (hx + hy - f.corner_leg - ax - ay) / std::sqrt(2.0)});
+  const double bound = inside - half * std::sqrt(2.0);
+  if (bound > enough + 1e-9) return bound;
+  return wallGap(f, pose, half, 0.0);
+}
+
 // `p`, or the nearest point toward the field's centre where a robot's centre keeps `margin`
 // from every wall (the field is convex, so the way to the centre stays inside it).
 Vec2 insideField(const sim::FieldModel& f, Vec2 p, double margin) {
@@ -422,7 +452,19 @@ bool Behaviours::reachStalled(const Context& c) {
 RobotAction Behaviours::straightApproach(const Context& c, Vec2 aim, bool may_enter_their_area) {
   const Vec2 ball = c.ball, here = c.me.pose.position;
   const double margin = c.robot.size / 2 + 0.008;  // m kept between a target and the walls
-  const Vec2 dir = (aim - ball) / std::max(1e-6, sim::distance(aim, ball));
+  // The push direction nearest the aim whose point behind the ball the robot can reach: by a
+  // wall that is along it (and a little into it, for a ball that touches it).
+  Vec2 dir = (aim - ball) / std::max(1e-6, sim::distance(aim, ball));
+  for (int k = 1; k <= 10 && !c.field.contains(ball - dir * p_.behind_gap, margin); ++k) {
+    const Vec2 base = (aim - ball) / std::max(1e-6, sim::distance(aim, ball));
+    for (double turn : {0.15 * k, -0.15 * k}) {
+      const Vec2 d = sim::rotate(base, turn);
+      if (c.field.contains(ball - d * p_.behind_gap, margin)) {
+        dir = d;
+        break;
+      }
+    }
+  }
   const Vec2 across{-dir.y, dir.x};
   const double behind = -sim::dot(here - ball, dir);     // > 0: on our side of the ball
   const double lateral = sim::dot(here - ball, across);  // off the push line
@@ -430,16 +472,25 @@ RobotAction Behaviours::straightApproach(const Context& c, Vec2 aim, bool may_en
     p = keepOutOfOwnArea(insideField(c.field, p, margin), c.field);
     return may_enter_their_area ? p : keepOutOfTheirArea(p, c.field);
   };
-  if (behind > 0.02 && std::abs(lateral) < 2 * p_.line_up + 0.2 * behind) {
+  // Against a wall, turn in place before driving: driving while turning swings a corner into
+  // the wall, which stops the turn.
+  const auto drive = [&](Vec2 target, bool avoid) {
+    const double heading = sim::angleOf(target - here);
+    double error = std::abs(sim::wrapAngle(heading - c.me.pose.heading));
+    error = std::min(error, sim::kPi - error);  // either end may lead
+    if (error > 0.5 && wallGapUpTo(c.field, c.me.pose, c.robot.size / 2, 0.015) < 0.015) {
+      return RobotAction{drive_[c.id].face(c.me, heading, c.robot), target};
+    }
+    return goTo(c, target, std::nullopt, c.top_speed, avoid, may_enter_their_area);
+  };
+  const Vec2 behind_point = place(ball - dir * p_.behind_gap);
+  if (behind > 0.02 &&
+      (std::abs(lateral) < p_.line_up + 0.1 * behind || sim::distance(here, behind_point) < 0.02)) {
     // Behind it and nearly lined up: through the ball (a point past it, which steers the
     // last centimetres onto the line).
-    return goTo(c, place(ball + dir * 0.10), std::nullopt, c.top_speed, false,
-                may_enter_their_area);
+    return drive(place(ball + dir * 0.10), false);
   }
-  if (behind > 0.02) {
-    return goTo(c, place(ball - dir * p_.behind_gap), std::nullopt, c.top_speed, true,
-                may_enter_their_area);
-  }
+  if (behind > 0.02) return drive(behind_point, true);
   // Beside or in front of it: past it on the robot's side (the other if that side is a wall).
   double side = lateral >= 0 ? 1.0 : -1.0;
   Vec2 pass = ball + across * (side * p_.side_gap) - dir * 0.03;
@@ -447,7 +498,7 @@ RobotAction Behaviours::straightApproach(const Context& c, Vec2 aim, bool may_en
     const Vec2 other = ball - across * (side * p_.side_gap) - dir * 0.03;
     if (c.field.contains(other, margin)) pass = other;
   }
-  return goTo(c, place(pass), std::nullopt, c.top_speed, true, may_enter_their_area);
+  return drive(place(pass), true);
 }
 
 Vec2 Behaviours::openSide(const Context& c) const {
@@ -537,40 +588,6 @@ RobotAction Behaviours::penaltyKicker(const Context& c) {
   return goTo(c, c.obs.ball.position, sim::angleOf(aim - c.obs.ball.position), c.top_speed, false,
               true);
 }
-
-namespace {
-
-// The smallest gap between the robot's corners and the field's walls (goal pockets included), m,
-// with the robot moved `shift` along its heading.
-double wallGap(const sim::FieldModel& f, const sim::Pose& pose, double half, double shift) {
-  const Vec2 axis = sim::unitFromAngle(pose.heading);
-  const Vec2 side{-axis.y, axis.x};
-  const Vec2 centre = pose.position + axis * shift;
-  double gap = 1e9;
-  for (double a : {-1.0, 1.0}) {
-    for (double b : {-1.0, 1.0}) {
-      gap = std::min(gap, f.signedDistanceInside(centre + axis * (a * half) + side * (b * half)));
-    }
-  }
-  return gap;
-}
-
-// wallGap when it may be at most `enough`; otherwise possibly only a lower bound above `enough`,
-// found from the centre alone (most calls: the robot is nowhere near a wall). The field holds the
-// octagon of its walls and corner triangles, no corner is farther than half * sqrt(2) from the
-// centre, and the 1e-9 m keeps the bound clear of rounding: comparisons with `enough` come out
-// as with the exact gap.
-double wallGapUpTo(const sim::FieldModel& f, const sim::Pose& pose, double half, double enough) {
-  const double ax = std::abs(pose.position.x), ay = std::abs(pose.position.y);
-  const double hx = f.halfLength(), hy = f.halfWidth();
-  const double inside =
-      std::min({hx - ax, hy - ay, (hx + hy - f.corner_leg - ax - ay) / std::sqrt(2.0)});
-  const double bound = inside - half * std::sqrt(2.0);
-  if (bound > enough + 1e-9) return bound;
-  return wallGap(f, pose, half, 0.0);
-}
-
-}  // namespace
 
 RobotAction Behaviours::unwedge(const Context& c, const RobotAction& wanted) {
   Wedge& w = wedge_[c.id];
