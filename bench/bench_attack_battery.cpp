@@ -2,7 +2,8 @@
 // against a keeper-only defence (the opponents' goalkeeper is our own goalkeeper behaviour; their
 // field robots are switched off and parked in our corners). Prints the goal rate and the time to
 // goal per layout group, for each coach.
-// Usage: bench_attack_battery [seconds per layout, default 30] [--physics NAME|FILE.yaml]
+// Usage: bench_attack_battery [seconds per layout, default 30] [--physics NAME|FILE.yaml] [--list]
+// (--list: one line per layout that did not score)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -74,6 +75,7 @@ struct Run {
   bool own_goal = false;
   bool stuck = false;  // no goal, and the ball moved less than 5 cm over the last 5 s
   double time = 0.0;   // s to the goal
+  Vec2 ball_end;       // where the ball was at the end
 };
 
 Run play(const std::string& coach, const Layout& l, std::uint64_t seed, double limit) {
@@ -109,6 +111,7 @@ Run play(const std::string& coach, const Layout& l, std::uint64_t seed, double l
       return r;
     }
   }
+  r.ball_end = m.world().state().ball.position;
   r.stuck = track.size() > 5 && sim::distance(track.back(), track[track.size() - 6]) < 0.05;
   return r;
 }
@@ -138,9 +141,12 @@ struct Tally {
 
 int main(int argc, char** argv) {
   double limit = 30.0;
+  bool list = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--physics" && i + 1 < argc) {
+    if (a == "--list") {
+      list = true;
+    } else if (a == "--physics" && i + 1 < argc) {
       try {
         g_physics = app::loadPhysics(argv[++i]);
       } catch (const app::PhysicsError& e) {
@@ -176,6 +182,10 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     for (const Layout& l : all) {
       const Run r = play(coach, l, seed++, limit);
+      if (list && !r.goal)
+        std::printf("%s no goal: %s ball (%.2f, %.2f), ended at (%.3f, %.3f)%s\n", coach,
+                    l.group.c_str(), l.ball.x, l.ball.y, r.ball_end.x, r.ball_end.y,
+                    r.stuck ? ", stuck" : "");
       total.add(r);
       groupOf(l.group).add(r);
       const char* band = l.ball.x < -0.3  ? "ball x<-0.3"

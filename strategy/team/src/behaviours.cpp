@@ -269,8 +269,7 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
     // keeper: clear it when it is within reach. A slow ball just outside it that no opponent
     // contests is the keeper's too (sweep): nobody else can get behind it.
     const Vec2 away = ball.position - goal;
-    // Spin it to the wing on its side: a ball cleared to the middle comes straight back.
-    if (auto kick = spinKick(c, Vec2{0.3, ball.position.y >= 0 ? 1.0 : -1.0})) return *kick;
+    if (auto kick = spinKick(c, away)) return *kick;
     // A slow ball left in the area is called stuck after 5 s: push it out, or, with an
     // attacker on it, block it.
     bool contested = false;
@@ -278,10 +277,7 @@ RobotAction Behaviours::goalkeeper(const Context& c, double line_x) {
       contested = contested || sim::distance(r.pose.position, ball.position) < p_.keeper_contest;
     }
     if (sim::norm(ball.velocity) < 0.3) {
-      // Out of the area forward, at most 45 degrees from the field's axis: pushed more
-      // sideways, a ball by the area's edge rolls along it.
-      const Vec2 lean{std::max(away.x, std::abs(away.y)), away.y};
-      const Vec2 out = lean / std::max(1e-6, sim::norm(lean));
+      const Vec2 out = away / std::max(1e-6, sim::norm(away));
       // Within the robot's reach: beside a wall the goal side of the ball can be behind it.
       const double reach_x = c.field.halfLength() - c.robot.size / 2 - 0.003;
       const double reach_y = c.field.width / 2 - c.robot.size / 2 - 0.003;
@@ -454,16 +450,20 @@ RobotAction Behaviours::straightApproach(const Context& c, Vec2 aim, bool may_en
   const double margin = c.robot.size / 2 + 0.008;  // m kept between a target and the walls
   // The push direction nearest the aim whose point behind the ball the robot can reach: by a
   // wall that is along it (and a little into it, for a ball that touches it).
-  Vec2 dir = (aim - ball) / std::max(1e-6, sim::distance(aim, ball));
-  for (int k = 1; k <= 10 && !c.field.contains(ball - dir * p_.behind_gap, margin); ++k) {
-    const Vec2 base = (aim - ball) / std::max(1e-6, sim::distance(aim, ball));
+  // Of two such turns equally far from the aim, the one that sends the ball farther from our
+  // goal.
+  const Vec2 base = (aim - ball) / std::max(1e-6, sim::distance(aim, ball));
+  const Vec2 from_goal = ball - c.field.goalCentre(sim::Side::Left);
+  Vec2 dir = base;
+  for (int k = 1; k <= 20 && !c.field.contains(ball - dir * p_.behind_gap, margin); ++k) {
+    bool found = false;
     for (double turn : {0.15 * k, -0.15 * k}) {
       const Vec2 d = sim::rotate(base, turn);
-      if (c.field.contains(ball - d * p_.behind_gap, margin)) {
-        dir = d;
-        break;
-      }
+      if (!c.field.contains(ball - d * p_.behind_gap, margin)) continue;
+      if (!found || sim::dot(d, from_goal) > sim::dot(dir, from_goal)) dir = d;
+      found = true;
     }
+    if (found) break;
   }
   const Vec2 across{-dir.y, dir.x};
   const double behind = -sim::dot(here - ball, dir);     // > 0: on our side of the ball

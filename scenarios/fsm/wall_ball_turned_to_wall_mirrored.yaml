@@ -1,0 +1,30 @@
+name: fsm_wall_ball_turned_to_wall_mirrored
+description: >
+  A still ball 9 cm from the side wall, our Wingback 0.27 m behind it along the wall and turned
+  toward the wall: it must go for the ball (driving backwards if that is shorter) and take it
+  forward, not sit beside the wall until the referee calls a free ball.
+seed: 7
+time_limit: 8
+teams:
+  blue: {policy: idle}
+  yellow: {policy: fsm}
+start:
+  ball: [0.2, -0.56]
+  blue:
+    - [-0.7, 0, 270]
+    - [-0.4, 0.3, 180]
+    - [-0.4, 0.55, 180]
+  yellow:
+    - [0.7, 0, 270]
+    - [0.47, -0.53, 120]
+    - [0.4, 0.1, 180]
+  roles:
+    yellow: [Goalkeeper, Wingback, Fullback]
+expect:
+  eventually:
+    - ball_in: {x: [-0.75, 0]}
+      within: 6
+  always:
+    - valid_roles: yellow
+  never:
+    - foul: FREE_BALL
