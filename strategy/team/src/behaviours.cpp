@@ -449,9 +449,8 @@ RobotAction Behaviours::straightApproach(const Context& c, Vec2 aim, bool may_en
   const Vec2 ball = c.ball, here = c.me.pose.position;
   const double margin = c.robot.size / 2 + 0.008;  // m kept between a target and the walls
   // The push direction nearest the aim whose point behind the ball the robot can reach: by a
-  // wall that is along it (and a little into it, for a ball that touches it).
-  // Of two such turns equally far from the aim, the one that sends the ball farther from our
-  // goal.
+  // wall that is along it (and a little into it, for a ball that touches it). Of two such turns
+  // equally far from the aim, the one that sends the ball farther from our goal.
   const Vec2 base = (aim - ball) / std::max(1e-6, sim::distance(aim, ball));
   const Vec2 from_goal = ball - c.field.goalCentre(sim::Side::Left);
   Vec2 dir = base;

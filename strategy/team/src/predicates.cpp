@@ -7,7 +7,10 @@ double Predicates::projectedBallX(const sim::Observation& obs) const {
 }
 
 bool Predicates::dwelt(const CoachState& s, SwapKind k) const {
-  return s.now - s.last_swap[static_cast<int>(k)] >= p_.swap_dwell;
+  // Never in the tick the team went to attack or defense: the BT can do both in one tick, and
+  // a robot then changes twice at once (Assistant to Fullback to Wingback), which no
+  // compatibility of the roles spec allows.
+  return s.now - s.last_swap[static_cast<int>(k)] >= p_.swap_dwell && s.now > s.last_group_change;
 }
 
 // A ball struck hard moves the projection by tenths of a metre in one tick, across the whole
