@@ -32,3 +32,8 @@ vsss_target_defaults(bench_keeper_battery)
 add_executable(bench_attack_battery bench_attack_battery.cpp)
 target_link_libraries(bench_attack_battery PRIVATE vsss_app)
 vsss_target_defaults(bench_attack_battery)
+
+add_executable(bench_render_report bench_render_report.cpp)
+target_link_libraries(bench_render_report PRIVATE vsss_app)
+target_compile_definitions(bench_render_report PRIVATE VSSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vsss_target_defaults(bench_render_report)

@@ -1,9 +1,9 @@
 // bench_render: frames per second of the off-screen renderer at 800x700 with every overlay on,
-// for each step of drawing (scene building, tessellation, our raster backend and OSMesa/llvmpipe),
-// with the frame's backdrop kept from the last frame (a window of frames) and redrawn, and for
-// drawing plus PNG encoding (our encoder over zlib) at several zlib levels and row filters. The
-// project's default (PngOptions{}) is zlib level 1 with the Up filter. Usage: bench_render [frames
-// per measurement, default 200] [output PNG, default /tmp/...]
+// for each step (scene building, tessellation, OSMesa/llvmpipe drawing with the frame's
+// backdrop kept from the last frame, as a window of frames draws, and redrawn), and for drawing
+// plus a PNG written by stb_image_write with zlib at several levels (the project's default,
+// PngOptions{}, is level 1). Set LP_NUM_THREADS=0 to keep llvmpipe on the calling thread (one
+// core). Usage: bench_render [frames per measurement, default 200] [output PNG, default /tmp/...]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -71,18 +71,18 @@ int main(int argc, char** argv) {
   const std::string png =
       argc > 2 ? argv[2]
                : (std::filesystem::temp_directory_path() / "bench_render_frame.png").string();
-  const auto backend = makeBackend();  // the raster backend, which the tools use
-  const auto osmesa = makeOsmesaBackend();
-  FrameOptions options;  // 800 x 700
+  const auto backend = makeBackend();  // OSMesa, which the tools use
+  FrameOptions options;                // 800 x 700
   options.overlays = Overlays::all();
   const vsss::sim::FieldModel field;
 
-  (void)osmesa->draw(buildFrameScene(busyFrame(0), field, options));  // warm up llvmpipe's JIT
+  (void)backend->draw(buildFrameScene(busyFrame(0), field, options));  // warm up llvmpipe's JIT
+  const char* threads = std::getenv("LP_NUM_THREADS");
   std::printf(
-      "backends: %s; %s\nframe: %dx%d, all overlays; best of %d rounds of %d frames\n"
-      "(the PNG lines after the backends': the raster backend)\n\n",
-      backend->name().c_str(), osmesa->name().c_str(), options.width, options.height, kRounds,
-      frames);
+      "backend: %s; LP_NUM_THREADS=%s\nframe: %dx%d, all overlays; best of %d rounds of %d "
+      "frames\n\n",
+      backend->name().c_str(), threads != nullptr ? threads : "(unset: one per core)",
+      options.width, options.height, kRounds, frames);
 
   std::vector<FrameInput> inputs;  // made beforehand: their cost is not the renderer's
   for (int k = 0; k < frames; ++k) inputs.push_back(busyFrame(k));
@@ -101,61 +101,30 @@ int main(int argc, char** argv) {
   // follow the ends, so alternating ends gives every frame a backdrop the last one lacked.
   std::vector<FrameInput> swapping = inputs;
   for (int k = 1; k < frames; k += 2) swapping[k].snapshot.world.left_team = Team::Yellow;
-  Image image;
-  for (Backend* b : {backend.get(), osmesa.get()}) {
-    const std::string kind = b == backend.get() ? "raster" : "osmesa";
-    auto line = [&](const std::string& what, double fps) {
-      std::printf("%-50s %8.1f frames/s  (%.2f ms/frame)\n", (kind + ": " + what).c_str(), fps,
-                  1e3 / fps);
-    };
-    // What the tools do: every frame of a window into the backend's own image.
-    line("drawing (scene + tessellation + pixels)", bestFps(frames, [&](int k) {
-           (void)b->drawFrame(buildFrameScene(inputs[k], field, options));
-         }));
-    line("drawing into the caller's reused image", bestFps(frames, [&](int k) {
-           b->draw(buildFrameScene(inputs[k], field, options), image);
-         }));
-    line("drawing, the backdrop redrawn each frame", bestFps(frames, [&](int k) {
-           b->draw(buildFrameScene(swapping[k], field, options), image);
-         }));
-    line("drawing into a new image each frame", bestFps(frames, [&](int k) {
-           (void)b->draw(buildFrameScene(inputs[k], field, options));
-         }));
-    line("drawing + PNG (default: zlib 1, Up filter)", bestFps(frames, [&](int k) {
-           writePng(b->drawFrame(buildFrameScene(inputs[k], field, options)), png);
-         }));
-  }
-  auto filterName = [](PngFilter f) {
-    switch (f) {
-      case PngFilter::None:
-        return "no filter";
-      case PngFilter::Sub:
-        return "Sub filter";
-      case PngFilter::Up:
-        return "Up filter";
-      case PngFilter::Adaptive:
-        return "adaptive filter";
-    }
-    return "?";
+  auto line = [&](const std::string& what, double fps) {
+    std::printf("%-50s %8.1f frames/s  (%.2f ms/frame)\n", what.c_str(), fps, 1e3 / fps);
   };
-  for (const PngOptions& png_options :
-       {PngOptions{}, PngOptions{1, PngFilter::None}, PngOptions{1, PngFilter::Sub},
-        PngOptions{3, PngFilter::Up}, PngOptions{6, PngFilter::Up},
-        PngOptions{1, PngFilter::Adaptive}}) {
+  Image image;
+  // What the tools do: every frame of a window into the backend's own image.
+  line("drawing (scene + tessellation + pixels)", bestFps(frames, [&](int k) {
+         (void)backend->drawFrame(buildFrameScene(inputs[k], field, options));
+       }));
+  line("drawing, the backdrop redrawn each frame", bestFps(frames, [&](int k) {
+         backend->draw(buildFrameScene(swapping[k], field, options), image);
+       }));
+  for (int level : {1, 3, 6}) {
     const double both = bestFps(frames, [&](int k) {
-      writePng(backend->drawFrame(buildFrameScene(inputs[k], field, options)), png, png_options);
+      writePng(backend->drawFrame(buildFrameScene(inputs[k], field, options)), png,
+               PngOptions{level});
     });
     char label[64];
-    const bool is_default = png_options.compression == PngOptions{}.compression &&
-                            png_options.filter == PngOptions{}.filter;
-    std::snprintf(label, sizeof label, "drawing + PNG, zlib %d, %s%s", png_options.compression,
-                  filterName(png_options.filter), is_default ? " (default)" : "");
+    std::snprintf(label, sizeof label, "drawing + PNG (stb_image_write, zlib %d%s)", level,
+                  level == PngOptions{}.compression ? ", default" : "");
     std::printf("%-50s %8.1f frames/s  (%.2f ms/frame, %.0f KiB/frame)\n", label, both, 1e3 / both,
                 static_cast<double>(std::filesystem::file_size(png)) / 1024);
   }
-  const double encode = bestFps(frames, [&](int) { (void)encodePng(image); });
-  std::printf("%-50s %8.1f frames/s  (%.2f ms/frame)\n", "PNG encoding alone (default)", encode,
-              1e3 / encode);
+  image = backend->drawFrame(buildFrameScene(inputs[0], field, options));
+  line("PNG encoding alone (default)", bestFps(frames, [&](int) { (void)encodePng(image); }));
   std::filesystem::remove(png);
   return 0;
 }

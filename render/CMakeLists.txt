@@ -1,8 +1,8 @@
-# vsss_render: scenes from snapshots (no GL), drawn off-screen by a backend (OSMesa today), PNG
-# files through our encoder over zlib (read back through libstb). Reads sim's state types only.
+# vsss_render: scenes from snapshots (no GL), drawn off-screen by OSMesa, PNG files written by
+# stb_image_write (deflate by zlib) and read by stb_image. Reads sim's state types only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(ZLIB REQUIRED)  # deflate for our PNG encoder (zlib1g-dev)
+find_package(ZLIB REQUIRED)  # deflate for stb_image_write (zlib1g-dev)
 
 vsss_library(vsss_render
   SOURCES
@@ -13,8 +13,7 @@ vsss_library(vsss_render
     src/histogram.cpp
     src/image.cpp
     src/osmesa_backend.cpp
-    src/raster.cpp
-    src/raster_backend.cpp
+    src/png_write.cpp
     src/scene.cpp
     src/tessellate.cpp
     src/text.cpp

@@ -89,8 +89,8 @@ int runRender(int argc, char** argv) {
         "sheet", "Frames on the contact sheet (1..64)",
         cxxopts::value<std::string>()->default_value("16"))(
         "video",
-        "Also write the window as a video: FILE.png is an animated PNG; .mp4, .webm, .gif... "
-        "need ffmpeg",
+        "Also write the window as a video (.mp4, .webm, .gif...) through ffmpeg; without "
+        "ffmpeg the frames and contact sheet are written and a warning says so",
         cxxopts::value<std::string>());
     options.parse_positional({"recording"});
     cxxopts::ParseResult args;
@@ -107,11 +107,10 @@ int runRender(int argc, char** argv) {
     o.progress = isatty(STDERR_FILENO) != 0;  // quiet in CI
     if (args.count("video")) {
       o.video = args["video"].as<std::string>();
-      if (o.video.empty()) throw UsageError("--video needs a file name");
-      if (videoNeedsFfmpeg(o.video) && !ffmpegInstalled()) {
-        throw UsageError("--video " + o.video +
-                         ": ffmpeg is not installed (apt-get install ffmpeg); a path ending in "
-                         ".png gives an animated PNG without it");
+      try {
+        checkVideoPath(o.video);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
       }
     }
 
@@ -134,7 +133,14 @@ int runRender(int argc, char** argv) {
         "wrote %zu frames (t %.3f..%.3f s, every %d tick%s, %dx%d) to %s; contact sheet %s\n",
         w.frames.size(), w.times.front(), w.times.back(), o.every, o.every == 1 ? "" : "s",
         o.frame.width, o.frame.height, out.c_str(), w.contact_sheet.c_str());
-    if (!o.video.empty()) std::printf("video %s\n", o.video.c_str());
+    if (w.video_skipped) {
+      std::fprintf(stderr,
+                   "warning: --video %s: ffmpeg is not installed (apt-get install ffmpeg), so no "
+                   "video; the frames and contact sheet are the window\n",
+                   o.video.c_str());
+    } else if (!o.video.empty()) {
+      std::printf("video %s\n", o.video.c_str());
+    }
     return kExitOk;
   });
 }

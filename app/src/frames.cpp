@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -28,29 +29,39 @@ std::vector<std::size_t> sheetPicks(std::size_t count, std::size_t n, std::size_
   return picks;
 }
 
+// Whether anything a tile would show differs between two ticks: the referee's command, or the
+// ball or a robot moved more than kSheetMove since.
+constexpr double kSheetMove = 0.01;  // m: a tenth of a robot's side, a few px on a tile
+bool tileDiffers(const sim::Snapshot& a, const sim::Snapshot& b) {
+  const sim::RefereeCommand &x = a.command, &y = b.command;
+  if (x.foul != y.foul || x.team != y.team || x.quadrant != y.quadrant ||
+      a.world.score.of(sim::Team::Blue) != b.world.score.of(sim::Team::Blue) ||
+      a.world.score.of(sim::Team::Yellow) != b.world.score.of(sim::Team::Yellow)) {
+    return true;
+  }
+  if (distance(a.world.ball.position, b.world.ball.position) > kSheetMove) return true;
+  for (int t = 0; t < sim::kTeams; ++t) {
+    for (int id = 0; id < sim::kRobotsPerTeam; ++id) {
+      const auto& p = a.world.robots[t][id].pose;
+      const auto& q = b.world.robots[t][id].pose;
+      if (distance(p.position, q.position) > kSheetMove || std::abs(p.heading - q.heading) > 0.1) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 std::string shellQuote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
 
-// Writes frames to an animated PNG or pipes them to ffmpeg.
+// Pipes frames to ffmpeg.
 class VideoOut {
  public:
   VideoOut(const std::string& path, int width, int height, double fps) : path_(path) {
-    if (!videoNeedsFfmpeg(path)) {
-      try {
-        apng_.emplace(path, 1.0 / fps);
-      } catch (const std::exception& e) {
-        throw std::invalid_argument(std::string("--video: ") + e.what());  // bad output: exit 2
-      }
-      return;
-    }
-    if (!ffmpegInstalled()) {
-      throw std::invalid_argument("--video " + path +
-                                  ": ffmpeg is not installed (apt-get install ffmpeg), or ask "
-                                  "for an animated PNG with a path ending in .png");
-    }
     char args[160];
     std::snprintf(args, sizeof args,
                   "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s %dx%d -r %.3f -i - ",
@@ -71,25 +82,11 @@ class VideoOut {
   VideoOut& operator=(const VideoOut&) = delete;
 
   void add(const render::Image& frame) {
-    if (apng_) {
-      try {
-        apng_->add(frame);
-      } catch (const std::runtime_error& e) {
-        throw std::invalid_argument(e.what());
-      }
-    } else if (std::fwrite(frame.rgba.data(), 1, frame.rgba.size(), pipe_) != frame.rgba.size()) {
+    if (std::fwrite(frame.rgba.data(), 1, frame.rgba.size(), pipe_) != frame.rgba.size()) {
       throw std::invalid_argument("--video " + path_ + ": ffmpeg stopped reading");
     }
   }
   void finish() {
-    if (apng_) {
-      try {
-        apng_->finish();
-      } catch (const std::runtime_error& e) {
-        throw std::invalid_argument(e.what());
-      }
-      return;
-    }
     const int rc = pclose(pipe_);
     pipe_ = nullptr;
     if (rc != 0) throw std::invalid_argument("--video " + path_ + ": ffmpeg failed");
@@ -97,7 +94,6 @@ class VideoOut {
 
  private:
   std::string path_;
-  std::optional<render::ApngWriter> apng_;
   std::FILE* pipe_ = nullptr;
 };
 
@@ -116,8 +112,14 @@ void write(const render::Image& image, const std::string& path) {
 
 }  // namespace
 
-bool videoNeedsFfmpeg(const std::string& path) {
-  return std::filesystem::path(path).extension() != ".png";
+void checkVideoPath(const std::string& path) {
+  if (path.empty()) throw std::invalid_argument("--video needs a file name");
+  if (std::filesystem::path(path).extension() == ".png") {
+    throw std::invalid_argument("--video " + path +
+                                ": animated PNGs are not written (stb_image_write writes still "
+                                "images); ask ffmpeg for .mp4, .webm or .gif, or use the frames "
+                                "and contact_sheet.png");
+  }
 }
 
 bool ffmpegInstalled() {
@@ -168,7 +170,22 @@ FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::
   const std::size_t count = (last - first) / every + 1;
   const std::size_t keep =
       o.mark && *o.mark >= first && *o.mark <= last ? (*o.mark - first) / every : count - 1;
-  const auto picks = sheetPicks(count, static_cast<std::size_t>(o.sheet_frames), keep);
+  // The sheet chooses among frames that show something new: a line-up standing still for
+  // seconds is one tile, not most of them. The first frame and the marked one always count.
+  std::vector<std::size_t> showing;  // frame numbers
+  for (std::size_t n = 0; n < count; ++n) {
+    const sim::Snapshot& s = rec.snapshots[first + n * every];
+    if (n == 0 || n == keep || tileDiffers(rec.snapshots[first + showing.back() * every], s)) {
+      showing.push_back(n);
+    }
+  }
+  const std::size_t keep_at =
+      static_cast<std::size_t>(std::find(showing.begin(), showing.end(), keep) - showing.begin());
+  std::vector<std::size_t> picks;
+  for (std::size_t i :
+       sheetPicks(showing.size(), static_cast<std::size_t>(o.sheet_frames), keep_at)) {
+    picks.push_back(showing[i]);
+  }
   // Tiles are drawn at their own size without the header (its text would be a few px tall
   // there); their captions say the time, the referee's command and the score instead.
   const int tile_w = std::min(320, o.frame.width);
@@ -181,11 +198,16 @@ FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::
   tile.overlays.active_path = false;  // its footer text would be unreadable at that size
   render::ContactSheet sheet({0, tile_w, 8});
   const std::vector<std::int64_t> referee_ticks = render::refereeTicks(rec);
+  FrameWindow result;
   std::optional<VideoOut> video;
   if (!o.video.empty()) {
-    video.emplace(o.video, o.frame.width, o.frame.height, 1.0 / (rec.info.dt * o.every));
+    checkVideoPath(o.video);
+    if (ffmpegInstalled()) {
+      video.emplace(o.video, o.frame.width, o.frame.height, 1.0 / (rec.info.dt * o.every));
+    } else {
+      result.video_skipped = true;
+    }
   }
-  FrameWindow result;
   std::size_t next_pick = 0;
   render::Image tile_image;
   for (std::size_t n = 0; n < count; ++n) {
@@ -208,6 +230,7 @@ FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::
       const bool marked = o.mark && index == *o.mark;
       if (marked) result.marked = n;
       sheet.add(tile_image, input.snapshot.world.time, note, marked);
+      result.sheet.push_back(index);
       ++next_pick;
     }
     if (o.progress) std::cerr << "\rframe " << n + 1 << "/" << count << std::flush;

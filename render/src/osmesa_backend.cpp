@@ -71,6 +71,10 @@ std::unique_ptr<Backend> makeOsmesaBackend() {
   return std::make_unique<OsmesaBackend>();
 }
 
+std::unique_ptr<Backend> makeBackend() {
+  return makeOsmesaBackend();
+}
+
 }  // namespace vsss::render
 
 // LeakSanitizer hook, unused without sanitizers. OSMesaMakeCurrent keeps one framebuffer per

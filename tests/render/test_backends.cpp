@@ -29,13 +29,13 @@ Vec2 onBody(const FrameInput& in, Team t, int id) {
   return pose.position + vsss::sim::rotate({q, q}, pose.heading);
 }
 
-// Each test runs once per backend: the raster backend, which the tools use, and OSMesa.
-std::unique_ptr<Backend> make(const std::string& kind) {
-  return kind == "osmesa" ? makeOsmesaBackend() : makeRasterBackend();
+// The backend the tools use (OSMesa); `kind` names it in failure messages.
+std::unique_ptr<Backend> make(const std::string& /*kind*/) {
+  return makeBackend();
 }
 
 std::string kind() {
-  return GENERATE(as<std::string>{}, "raster", "osmesa");
+  return "osmesa";
 }
 
 }  // namespace
@@ -234,9 +234,8 @@ TEST_CASE("a backdrop is redrawn for another size with the same number of pixels
   }
 }
 
-TEST_CASE("the tools draw with the raster backend, and each backend says what draws") {
-  CHECK(makeBackend()->name().rfind("raster", 0) == 0);
-  auto b = makeOsmesaBackend();
+TEST_CASE("the tools draw with OSMesa, and the backend says what draws") {
+  auto b = makeBackend();
   Scene s;
   s.width = s.height = 4;
   (void)b->draw(s);

@@ -1,6 +1,7 @@
 // `vsss render`, run in-process on a recording made here.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -94,33 +95,20 @@ TEST_CASE("render defaults to the whole recording and limits the contact sheet")
   CHECK(sheet.width == 8 + 2 * (320 + 8));  // two tiles side by side
 }
 
-TEST_CASE("render --video writes the window as an animated PNG, or through ffmpeg when present") {
+TEST_CASE("render --video goes through ffmpeg; without it the frames and sheet are the window") {
   const fs::path out = outDir("video");
-  const std::string apng = (out / "window.png").string();
-  REQUIRE(render({recordingFile(), "--from", "0.5", "--to", "1.0", "--every", "6", "--size",
-                  "320x280", "--out", out.string(), "--video", apng}) == 0);
-  // Its first frame is the first PNG frame; six frames at 10 frames/s follow in it.
-  CHECK(vsss::render::readPng(apng) == vsss::render::readPng((out / "frame_000000.png").string()));
-  std::ifstream in(apng, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t frames = 0;
-  for (auto at = bytes.find("fcTL"); at != std::string::npos; at = bytes.find("fcTL", at + 1)) {
-    ++frames;
-  }
-  CHECK(frames == 6);
-  CHECK(fs::exists(out / "legend.png"));
+  // An animated PNG is refused before anything is drawn, saying what to ask for instead.
   CHECK(render({recordingFile(), "--from", "0.5", "--to", "0.6", "--out", out.string(), "--video",
-                (out / "no" / "such" / "dir.png").string()}) == 2);
-  const std::string mp4 = (out / "window.mp4").string();
-  const int rc = render({recordingFile(), "--from", "0.5", "--to", "0.6", "--size", "320x280",
-                         "--out", out.string(), "--video", mp4});
-  if (vsss::app::ffmpegInstalled()) {
-    CHECK(rc == 0);
-    CHECK(fs::file_size(mp4) > 0);
-  } else {
-    CHECK(rc == 2);  // says how to get ffmpeg or an animated PNG instead
-    CHECK_FALSE(fs::exists(mp4));
-  }
+                (out.parent_path() / "window.png").string()}) == 2);
+  CHECK_FALSE(fs::exists(out / "frame_000000.png"));
+  const std::string mp4 = (out.parent_path() / "video_window.mp4").string();
+  fs::remove(mp4);
+  const int rc = render({recordingFile(), "--from", "0.5", "--to", "1.0", "--every", "6", "--size",
+                         "320x280", "--out", out.string(), "--video", mp4});
+  CHECK(rc == 0);
+  CHECK(fs::exists(out / "frame_000005.png"));
+  CHECK(fs::exists(out / "contact_sheet.png"));
+  CHECK(fs::exists(mp4) == vsss::app::ffmpegInstalled());
 }
 
 TEST_CASE("render rejects missing or unreadable files with exit code 2") {
@@ -173,4 +161,30 @@ TEST_CASE("render rejects bad ranges, steps, sizes and overlays with exit code 2
 
 TEST_CASE("render --help succeeds without touching anything") {
   CHECK(render({"--help"}) == 0);
+}
+
+TEST_CASE("the contact sheet spends one tile on a line-up that stands still, the rest on play") {
+  // Three seconds of a STOP line-up standing still, then a second of the ball rolling.
+  vsss::sim::Recording rec;
+  rec.info.dt = 1.0 / 60.0;
+  for (int k = 0; k < 240; ++k) {
+    vsss::sim::Snapshot s;
+    s.world.tick = k;
+    s.world.time = k / 60.0;
+    s.command.foul = k < 180 ? vsss::sim::Foul::Stop : vsss::sim::Foul::GameOn;
+    s.world.ball.position = {k < 180 ? 0.0 : 0.01 * (k - 180), 0.0};
+    rec.snapshots.push_back(s);
+  }
+  vsss::app::FrameWindowOptions o;
+  o.every = 3;
+  o.sheet_frames = 12;
+  o.frame.width = 320;
+  o.frame.height = 280;
+  const fs::path out = outDir("still_lineup");
+  const vsss::app::FrameWindow w = vsss::app::writeFrameWindow(rec, 0, 239, out, o);
+  REQUIRE(w.sheet.size() >= 8);
+  const auto still =
+      std::count_if(w.sheet.begin(), w.sheet.end(), [](std::size_t i) { return i < 180; });
+  CHECK(still == 1);  // (evenly spaced over all 80 frames, 9 of the 12 tiles were the line-up)
+  CHECK(w.frames.size() == 80);  // every frame is still written
 }

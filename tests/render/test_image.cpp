@@ -1,6 +1,5 @@
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include <catch2/catch.hpp>
 
@@ -40,56 +39,29 @@ TEST_CASE("an image starts filled and reads back what was set") {
   CHECK(Image(-3, 5).rgba.empty());
 }
 
-TEST_CASE("a PNG round trip keeps size and every pixel, at any compression and filter") {
+TEST_CASE("a PNG round trip keeps size and every pixel, at any compression level") {
   const Image image = gradient(37, 23);
   Image opaque_image = image;
   for (std::size_t i = 3; i < opaque_image.rgba.size(); i += 4) opaque_image.rgba[i] = 255;
-  for (const PngOptions& o :
-       {PngOptions{0, PngFilter::None}, PngOptions{}, PngOptions{6, PngFilter::Sub},
-        PngOptions{9, PngFilter::Adaptive}, PngOptions{-4, PngFilter::Up}}) {
-    const std::string path = outPath("roundtrip_" + std::to_string(o.compression) + "_" +
-                                     std::to_string(static_cast<int>(o.filter)) + ".png");
+  for (const PngOptions& o : {PngOptions{0}, PngOptions{}, PngOptions{6}, PngOptions{-4}}) {
+    const std::string path = outPath("roundtrip_" + std::to_string(o.compression) + ".png");
     writePng(image, path, o);
     const Image back = readPng(path);
     CHECK(back.width == 37);
     CHECK(back.height == 23);
     CHECK(back == image);
-    // Opaque images are stored as RGB and read back the same.
+    // Opaque images are stored as RGB (colour type 2 in IHDR) and read back the same.
     writePng(opaque_image, path, o);
     CHECK(readPng(path) == opaque_image);
+    const std::vector<std::uint8_t> bytes = encodePng(opaque_image, o);
+    REQUIRE(bytes.size() > 26);
+    CHECK(bytes[25] == 2);
   }
 }
 
-TEST_CASE("an animated PNG holds every frame, loops, and reads back as its first frame") {
-  const std::string path = outPath("animated.png");
-  Image a = gradient(20, 10), b(20, 10, {200, 10, 10, 255});
-  for (std::size_t i = 3; i < a.rgba.size(); i += 4) a.rgba[i] = 255;
-  {
-    ApngWriter apng(path, 0.05);
-    apng.add(a);
-    apng.add(b);
-    apng.add(a);
-    CHECK_THROWS_AS(apng.add(Image(21, 10)), std::invalid_argument);
-    apng.finish();
-    CHECK(apng.frames() == 3);
-  }
-  CHECK(readPng(path) == a);
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto count = [&](const std::string& type) {
-    std::size_t n = 0;
-    for (auto at = bytes.find(type); at != std::string::npos; at = bytes.find(type, at + 1)) ++n;
-    return n;
-  };
-  CHECK(count("acTL") == 1);
-  CHECK(count("fcTL") == 3);  // one per frame: position and delay
-  CHECK(count("fdAT") == 2);  // the first frame is the IDAT
-  const auto actl = bytes.find("acTL") + 4;
-  CHECK(static_cast<unsigned char>(bytes[actl + 3]) == 3);  // frame count, patched in at the end
-  CHECK_THROWS_AS(ApngWriter(outPath("no/such/dir/a.png"), 0.05), std::runtime_error);
-  CHECK_THROWS_AS(ApngWriter(path, 0.0), std::invalid_argument);
-  ApngWriter empty(outPath("empty_animation.png"), 0.1);
-  CHECK_THROWS_AS(empty.finish(), std::runtime_error);
+TEST_CASE("a higher zlib level gives a smaller file for the same pixels") {
+  const Image image = gradient(200, 120);
+  CHECK(encodePng(image, PngOptions{9}).size() < encodePng(image, PngOptions{0}).size());
 }
 
 TEST_CASE("reading a missing or non-PNG file is bad input naming the file") {

@@ -21,8 +21,9 @@ struct FrameWindowOptions {
   // A snapshot index to mark (a failure): the frames are aligned so it is drawn, it is on the
   // contact sheet (evenly spaced frames around it) and its tile is marked.
   std::optional<std::size_t> mark;
-  // Also the window as a video: an animated PNG for a path ending in .png (written by us), or
-  // any format ffmpeg knows (e.g. .mp4, .webm, .gif) through Debian's ffmpeg when installed.
+  // Also the window as a video in any format ffmpeg knows (e.g. .mp4, .webm, .gif), through
+  // Debian's ffmpeg. Without ffmpeg no video is written (FrameWindow::video_skipped): the frames
+  // and the contact sheet are the window.
   std::string video;
 };
 
@@ -31,18 +32,21 @@ struct FrameWindow {
   std::vector<double> times;          // s, of each frame
   std::vector<std::size_t> indices;   // snapshot index of each frame
   std::string contact_sheet;          // path
+  std::vector<std::size_t> sheet;     // snapshot index of each tile on the contact sheet
   std::string legend;                 // path of legend.png: what each mark and overlay means
   std::optional<std::size_t> marked;  // frame number of the marked snapshot
+  bool video_skipped = false;         // a video was asked for but ffmpeg is not installed
 };
 
-// Whether `path` asks for a video through ffmpeg (not an animated PNG), and whether ffmpeg is
-// on the PATH.
-bool videoNeedsFfmpeg(const std::string& path);
+// Throws std::invalid_argument for a video path ffmpeg would not make a video of here: one
+// ending in .png (an animated PNG would need our own PNG writer; stb_image_write writes stills).
+void checkVideoPath(const std::string& path);
+// Whether ffmpeg is on the PATH.
 bool ffmpegInstalled();
 
 // Snapshot indices [first, last] of `rec` into `out` (created if missing) as frame_000000.png...,
 // contact_sheet.png and legend.png. Throws std::invalid_argument for an empty or out-of-range
-// window, an output that cannot be written, or a video that needs ffmpeg when it is missing.
+// window, an output that cannot be written, or a video path checkVideoPath refuses.
 FrameWindow writeFrameWindow(const sim::Recording& rec, std::size_t first, std::size_t last,
                              const std::filesystem::path& out, const FrameWindowOptions& options);
 

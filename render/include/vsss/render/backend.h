@@ -1,8 +1,7 @@
 #pragma once
-// Drawing a Scene into pixels. Two backends draw the same triangles (tessellate.h): our own
-// scanline rasterizer, which the tools use, and OSMesa (GL through llvmpipe), the independent
-// reference the tests compare it with. Mesa 25.1 removed OSMesa; docs/RENDER.md says how an EGL
-// backend would replace it.
+// Drawing a Scene into pixels: OSMesa (GL through llvmpipe) draws the tessellator's triangles
+// (tessellate.h). The seam stays an interface because Mesa 25.1 removed OSMesa: docs/RENDER.md
+// says how an EGL backend would replace it behind the same calls.
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -44,12 +43,7 @@ class Backend {
 // the calling thread for each draw. Throws BackendError when OSMesa cannot create a context.
 std::unique_ptr<Backend> makeOsmesaBackend();
 
-// Our scanline rasterizer: no GL, integer arithmetic after snapping vertices to 1/256 px, so its
-// pixels depend only on the tessellator's triangles (not on a GL driver or the CPU). Several
-// times faster than OSMesa for these flat 2D scenes (bench_render). One backend per thread.
-std::unique_ptr<Backend> makeRasterBackend();
-
-// The backend the tools use: the raster backend.
+// The backend the tools use: OSMesa.
 std::unique_ptr<Backend> makeBackend();
 
 }  // namespace vsss::render
