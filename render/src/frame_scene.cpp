@@ -24,6 +24,10 @@ constexpr double kCrossArm = 0.015;    // m, half the span of a free-ball mark o
 constexpr int kHeaderRows = 3;
 constexpr int kFooterRows = 2;
 constexpr int kMaxLegendWidth = 4096;  // px
+// m/s along the heading below which a robot counts as driving backwards (its arrow is drawn):
+// well above the few mm/s a robot standing still jitters by.
+constexpr double kBackwardsSpeed = 0.05;
+constexpr double kArrowSeconds = 0.25;  // s: a velocity arrow is as long as 0.25 s of travel
 
 // Text and line sizes grow with the frame: 2 font units per px-unit at 800x700.
 struct Metrics {
@@ -75,6 +79,38 @@ std::string fitText(std::string text, double height, double width) {
   return text + "...";
 }
 
+// Shortens `text` from the front ("... " and its end) until it is at most `width` px wide: a
+// decision path's last steps (the active leaf and its result) are the ones that matter.
+std::string fitTail(const std::string& text, double height, double width) {
+  if (textWidth(text, height) <= width) return text;
+  // As in fitText: no glyph advances less than 3 font units.
+  const auto most = static_cast<std::size_t>(std::max(0.0, width / (3.0 * height / 7.0)) + 1);
+  std::string tail = text.size() > most ? text.substr(text.size() - most) : text;
+  while (!tail.empty() && textWidth("..." + tail, height) > width) tail.erase(0, 1);
+  return "..." + tail;
+}
+
+// "A > A > B" as "A > B": a SubTree and its tree's root carry the same name.
+std::string collapseRepeats(const std::string& path) {
+  const std::string sep = " > ";
+  std::string out, last;
+  for (std::size_t at = 0; at <= path.size();) {
+    std::size_t next = path.find(sep, at);
+    if (next == std::string::npos) next = path.size();
+    const std::string step = path.substr(at, next - at);
+    // The last step carries ": RESULT"; compare names without it.
+    const std::string name = step.substr(0, step.find(": "));
+    if (out.empty() || name != last) {
+      out += (out.empty() ? "" : sep) + step;
+    } else if (step.size() > name.size()) {
+      out += step.substr(name.size());  // keep the result of a repeated last step
+    }
+    last = name;
+    at = next + sep.size();
+  }
+  return out;
+}
+
 class FrameBuilder {
  public:
   FrameBuilder(const FrameInput& in, const sim::FieldModel& f, const FrameOptions& o)
@@ -115,10 +151,12 @@ class FrameBuilder {
     for (Team t : {Team::Blue, Team::Yellow}) {
       for (int id = 0; id < sim::kRobotsPerTeam; ++id) robot(t, id);
     }
-    ball();
     for (Team t : {Team::Blue, Team::Yellow}) {
-      for (int id = 0; id < sim::kRobotsPerTeam; ++id) label(t, id);
+      for (int id = 0; id < sim::kRobotsPerTeam; ++id) backwardsArrow(t, id);
     }
+    if (o_.subject) subjectRing(o_.subject->first, o_.subject->second);
+    ball();
+    labels();
     if (o_.header) header();
     if (o_.overlays.active_path) footer(bottom);
     return std::move(scene_);
@@ -264,15 +302,115 @@ class FrameBuilder {
     add(Circle{b, o_.ball_radius, palette::kBallEdge, 1.0}, "ball edge");
   }
 
-  void label(Team t, int id) {
+  // A ring around the robot the failed expectation is about.
+  void subjectRing(Team t, int id) {
+    if (id < 0 || id >= sim::kRobotsPerTeam) return;
+    add(Circle{world().robot(t, id).pose.position, o_.robot_size * 0.95, palette::kSubject,
+               3.0 * m_.line()},
+        "subject " + name(t, id));
+  }
+
+  // An arrow along the velocity of a robot moving against its heading: the heading mark alone
+  // would say it drives the other way.
+  void backwardsArrow(Team t, int id) {
     const auto& r = world().robot(t, id);
-    const std::string& role = in_.labels[sim::index(t)].robots[id];
-    const std::string text = std::to_string(id) + (role.empty() ? "" : ": " + role);
-    // Below the robot, a little more than half its diagonal away.
-    const Vec2 anchor = r.pose.position - Vec2{0.0, o_.robot_size * 0.75};
-    add(Text{anchor, text, palette::teamText(t), m_.text(), Align::Centre, Align::Start,
-             palette::kLabelBox},
-        "label " + name(t, id));
+    const Vec2 v = r.velocity;
+    const Vec2 forward{std::cos(r.pose.heading), std::sin(r.pose.heading)};
+    if (!r.enabled || !(v.x * forward.x + v.y * forward.y < -kBackwardsSpeed)) return;
+    const double speed = std::sqrt(v.x * v.x + v.y * v.y);
+    const Vec2 dir = v / speed;
+    const Vec2 from = r.pose.position + dir * (o_.robot_size / 2);
+    const Vec2 tip = from + dir * std::max(o_.robot_size, speed * kArrowSeconds);
+    const double head = o_.robot_size * 0.4;
+    const Vec2 side{-dir.y * head * 0.6, dir.x * head * 0.6};
+    const std::string tag = "backwards " + name(t, id);
+    const double w = 2.0 * m_.line();
+    add(Stroke{{from, tip}, palette::kBackwards, w}, tag);
+    add(Stroke{{tip - dir * head + side, tip, tip - dir * head - side}, palette::kBackwards, w},
+        tag);
+  }
+
+  // Each robot's label: below it when there is room, else at the first of a ring of places
+  // around it that overlaps no label placed before, no robot and no band, with a leader line
+  // back to the robot (greedy, blue 0..2 then yellow 0..2).
+  void labels() {
+    const View& view = scene_.view;
+    const Rect clip = *scene_.world_clip;
+    std::vector<Rect> robots, placed;
+    for (Team t : {Team::Blue, Team::Yellow}) {
+      for (int id = 0; id < sim::kRobotsPerTeam; ++id) {
+        const Vec2 c = view.toPixel(world().robot(t, id).pose.position);
+        const double h = o_.robot_size * 0.71 * view.scale_x;  // half the diagonal, px
+        robots.push_back({c.x - h, c.y - h, c.x + h, c.y + h});
+      }
+    }
+    constexpr double kGap = 2.0;  // px kept between two labels (rounding to whole px included)
+    auto overlaps = [](const Rect& a, const Rect& b, double gap) {
+      return a.x0 < b.x1 + gap && b.x0 < a.x1 + gap && a.y0 < b.y1 + gap && b.y0 < a.y1 + gap;
+    };
+    auto inside = [&](const Rect& b) {
+      return b.x0 >= clip.x0 && b.x1 <= clip.x1 && b.y0 >= clip.y0 && b.y1 <= clip.y1;
+    };
+    for (Team t : {Team::Blue, Team::Yellow}) {
+      for (int id = 0; id < sim::kRobotsPerTeam; ++id) {
+        const auto& r = world().robot(t, id);
+        const std::string& role = in_.labels[sim::index(t)].robots[id];
+        Text text{{},
+                  std::to_string(id) + (role.empty() ? "" : ": " + role),
+                  palette::teamText(t),
+                  m_.text(),
+                  Align::Centre,
+                  Align::Start,
+                  palette::kLabelBox};
+        const Vec2 c = view.toPixel(r.pose.position);
+        const double d = o_.robot_size * 0.75 * view.scale_x;  // px from the centre
+        const TextPlacement probe = placeText(text, {0, 0});
+        const double bw = probe.box.width(), bh = probe.box.height();
+        // Candidate top-centre anchors, nearest first: below (the default), above, right,
+        // left, then the diagonals, then the same twice and three times as far.
+        std::vector<Vec2> candidates;
+        for (double k : {1.0, 2.0, 3.0}) {
+          const double e = d * k, pad = probe.origin.y - probe.box.y0;
+          candidates.push_back({c.x, c.y + e + pad});
+          candidates.push_back({c.x, c.y - e - bh + pad});
+          candidates.push_back({c.x + e + bw / 2, c.y - bh / 2 + pad});
+          candidates.push_back({c.x - e - bw / 2, c.y - bh / 2 + pad});
+          candidates.push_back({c.x + e + bw / 2, c.y + e + pad});
+          candidates.push_back({c.x - e - bw / 2, c.y + e + pad});
+          candidates.push_back({c.x + e + bw / 2, c.y - e - bh + pad});
+          candidates.push_back({c.x - e - bw / 2, c.y - e - bh + pad});
+        }
+        std::size_t best = candidates.size();
+        for (int strict = 1; strict >= 0 && best == candidates.size(); --strict) {
+          for (std::size_t i = 0; i < candidates.size(); ++i) {
+            const Rect box = placeText(text, candidates[i]).box;
+            bool free = inside(box);
+            for (const Rect& p : placed) free = free && !overlaps(box, p, kGap);
+            if (strict) {
+              for (const Rect& b : robots) free = free && !overlaps(box, b, 0.0);
+            }
+            if (free) {
+              best = i;
+              break;
+            }
+          }
+        }
+        if (best == candidates.size()) best = 0;  // nowhere free: the default place
+        const TextPlacement at = placeText(text, candidates[best]);
+        placed.push_back(at.box);
+        if (best != 0) {
+          // From the robot's edge to the nearest point of the label's box.
+          const Vec2 near{std::clamp(c.x, at.box.x0, at.box.x1),
+                          std::clamp(c.y, at.box.y0, at.box.y1)};
+          addPx(Stroke{{c, near}, withAlpha(palette::teamText(t), 200), m_.line()},
+                "leader " + name(t, id));
+        }
+        // The anchor in metres at the placed whole-pixel spot.
+        text.anchor = view.toWorld(candidates[best]);
+        text.horizontal = Align::Centre;
+        add(std::move(text), "label " + name(t, id));
+      }
+    }
   }
 
   // Row 1: the half and its clock | score | match time; row 2: the referee's command and how
@@ -317,10 +455,11 @@ class FrameBuilder {
     const double w = o_.width;
     double y = top + m_.pad();
     for (Team t : {Team::Blue, Team::Yellow}) {
-      const std::string& path = in_.labels[sim::index(t)].active_path;
-      const std::string text = teamName(t) + " path: " + (path.empty() ? "-" : path);
+      const std::string path = collapseRepeats(in_.labels[sim::index(t)].active_path);
+      const std::string head = teamName(t) + " path: ";
+      const double room = w - 2 * m_.pad() - textWidth(head, m_.text());
       addPx(Text{{m_.pad(), y},
-                 fitText(text, m_.text(), w - 2 * m_.pad()),
+                 head + (path.empty() ? "-" : fitTail(path, m_.text(), room)),
                  palette::teamText(t),
                  m_.text()},
             "path " + teamName(t));
@@ -400,6 +539,21 @@ const std::vector<LegendEntry>& legendEntries() {
                       at + Vec2{(k + 1) * size / 4, size * (0.65 - 0.15 * k)},
                       withAlpha(palette::kYellow, alpha), size / 7);
          }
+       }},
+      {"failed expectation's robot",
+       [](Scene& s, Vec2 at, double size) {
+         legendRobot(s, at + Vec2{size * 0.2, size * 0.2}, size * 0.6, true);
+         s.add(Circle{at + Vec2{size / 2, size / 2}, size * 0.48, palette::kSubject, size / 7},
+               Space::Pixel, "legend sample");
+       }},
+      {"driving backwards: velocity arrow",
+       [](Scene& s, Vec2 at, double size) {
+         const double y = size / 2, w = size / 7;
+         legendLine(s, at + Vec2{size, y}, at + Vec2{0, y}, palette::kBackwards, w);
+         legendLine(s, at + Vec2{size * 0.35, y - size * 0.25}, at + Vec2{0, y},
+                    palette::kBackwards, w);
+         legendLine(s, at + Vec2{size * 0.35, y + size * 0.25}, at + Vec2{0, y},
+                    palette::kBackwards, w);
        }},
       {"free-ball mark",
        [](Scene& s, Vec2 at, double size) {

@@ -87,7 +87,7 @@ GoalDifferenceStats goalDifferenceStats(const std::vector<int>& differences) {
 }
 
 Scene buildHistogramScene(const std::vector<int>& differences, const std::string& title, int width,
-                          int height) {
+                          int height, const ReferenceDistribution* reference) {
   const GoalDifferenceStats stats = goalDifferenceStats(differences);
   std::map<int, std::size_t> counts;  // only the values that occur: any range stays cheap
   for (int d : differences) ++counts[d];
@@ -103,9 +103,20 @@ Scene buildHistogramScene(const std::vector<int>& differences, const std::string
 
   // Data ranges. x: half a goal beyond the extreme bars, at least kMinSpan wide.
   double xmin = -kMinSpan / 2, xmax = kMinSpan / 2;
-  if (!counts.empty()) {
-    xmin = counts.begin()->first - 0.5;
-    xmax = counts.rbegin()->first + 0.5;
+  const bool has_reference = reference != nullptr && !reference->bins.empty();
+  if (!counts.empty() || has_reference) {
+    xmin = 1e300;
+    xmax = -1e300;
+    for (const auto& [d, c] : counts) {
+      xmin = std::min(xmin, d - 0.5);
+      xmax = std::max(xmax, d + 0.5);
+    }
+    if (has_reference) {
+      for (const auto& [d, f] : reference->bins) {
+        xmin = std::min(xmin, d - 0.5);
+        xmax = std::max(xmax, d + 0.5);
+      }
+    }
     if (xmax - xmin < kMinSpan) {
       const double mid = (xmin + xmax) / 2;
       xmin = mid - kMinSpan / 2;
@@ -121,6 +132,9 @@ Scene buildHistogramScene(const std::vector<int>& differences, const std::string
     peak = std::max(peak, static_cast<double>(c) / static_cast<double>(stats.games));
   }
   if (curve) peak = std::max(peak, normalPdf(stats.mean, stats.mean, stats.sd));
+  if (has_reference) {
+    for (const auto& [d, f] : reference->bins) peak = std::max(peak, f);
+  }
   // Head room for the values printed above the bars.
   const double ymax = peak > 0.0 ? peak * 1.15 : 1.0;
   const double ystep = niceStep(ymax / 6);
@@ -164,17 +178,28 @@ Scene buildHistogramScene(const std::vector<int>& differences, const std::string
           Space::Pixel, "no games");
   }
 
+  // The reference distribution: a black outline per difference at its frequency.
+  if (has_reference) {
+    for (const auto& [d, f] : reference->bins) {
+      if (!(f > 0.0)) continue;
+      const std::vector<Vec2> box{{d - 0.5, 0.0}, {d + 0.5, 0.0}, {d + 0.5, f}, {d - 0.5, f}};
+      s.add(Stroke{box, kInk, 2.0 * u, true}, Space::World, "reference " + std::to_string(d));
+    }
+  }
+
   // Values above the bars, over the curve so it never hides them.
   for (const auto& [d, c] : counts) {
     const double f = static_cast<double>(c) / static_cast<double>(stats.games);
     const std::string tag = std::to_string(d);
-    // The value above the bar, when it fits the bar's width (shrunk once if needed).
-    const std::string value = fixed(f, 3);
+    // The value above the bar at the plot's text size, with fewer digits when it must fit a
+    // narrow bar ("0.320", ".32", "32%"); left out rather than shrunk to an unreadable size.
     const double bar_px = v.scale_x;
-    for (double h : {th, 7.0}) {
-      if (textWidth(value, h) <= bar_px - 2) {
+    std::string two = fixed(f, 2);
+    if (two.rfind("0.", 0) == 0) two.erase(0, 1);
+    for (const std::string& value : {fixed(f, 3), two, fixed(100 * f, 0) + "%"}) {
+      if (textWidth(value, th) <= bar_px - 2) {
         const Vec2 top = v.toPixel({static_cast<double>(d), f});
-        s.add(Text{top - Vec2{0, 3 * u}, value, kInk, h, Align::Centre, Align::End}, Space::Pixel,
+        s.add(Text{top - Vec2{0, 3 * u}, value, kInk, th, Align::Centre, Align::End}, Space::Pixel,
               "bar value " + tag);
         break;
       }
@@ -223,11 +248,15 @@ Scene buildHistogramScene(const std::vector<int>& differences, const std::string
 
   // Legend on a white box, in the top corner where the data stay lower.
   if (stats.games > 0) {
-    const std::string fit = "N(" + fixed(stats.mean, 3) + ", " + fixed(stats.sd, 3) + ")";
+    const std::string fit =
+        "normal fit: mean " + fixed(stats.mean, 3) + ", sd " + fixed(stats.sd, 3);
     const std::string games = std::to_string(stats.games) + " games";
-    const double text_w = std::max(textWidth(games, th), curve ? textWidth(fit, th) : 0.0);
+    const std::string ref = has_reference ? reference->label : std::string();
+    const double text_w = std::max({textWidth(games, th), curve ? textWidth(fit, th) : 0.0,
+                                    has_reference ? textWidth(ref, th) : 0.0});
     const double box_w = 12 * u + 4 * u + text_w + 8 * u;
-    const double box_h = 6 * u + th + (curve ? 6 * u + th : 0.0) + 6 * u;
+    const double box_h =
+        6 * u + th + (curve ? 6 * u + th : 0.0) + (has_reference ? 6 * u + th : 0.0) + 6 * u;
     const double third = (xmax - xmin) / 3;
     auto highest = [&](double lo, double hi) {
       double m = 0.0;
@@ -262,6 +291,15 @@ Scene buildHistogramScene(const std::vector<int>& differences, const std::string
             Space::Pixel, "legend curve");
       s.add(Text{{lx + 16 * u, ly}, fit, kInk, th}, Space::Pixel, "legend curve");
     }
+    if (has_reference) {
+      ly += th + 6 * u;
+      s.add(Stroke{{{lx, ly}, {lx + 12 * u, ly}, {lx + 12 * u, ly + th}, {lx, ly + th}},
+                   kInk,
+                   2.0 * u,
+                   true},
+            Space::Pixel, "legend reference");
+      s.add(Text{{lx + 16 * u, ly}, ref, kInk, th}, Space::Pixel, "legend reference");
+    }
   }
 
   // The title, shrunk to the small font if it is too wide.
@@ -271,9 +309,11 @@ Scene buildHistogramScene(const std::vector<int>& differences, const std::string
 }
 
 void writeGoalDifferenceHistogram(const std::vector<int>& differences, const std::string& title,
-                                  const std::string& png_path, int width, int height) {
+                                  const std::string& png_path, int width, int height,
+                                  const ReferenceDistribution* reference) {
   const auto backend = makeBackend();
-  writePng(backend->draw(buildHistogramScene(differences, title, width, height)), png_path);
+  writePng(backend->draw(buildHistogramScene(differences, title, width, height, reference)),
+           png_path);
 }
 
 }  // namespace vsss::render

@@ -254,17 +254,13 @@ class Tessellator {
     if (!finite(anchor) || !std::isfinite(t.height) || t.text.empty()) return;
     const double height = std::clamp(t.height, 1.0, 500.0);
     const std::string_view text = std::string_view(t.text).substr(0, kMaxTextChars);
-    const double w = textWidth(text, height), h = textHeight(text, height);
-    auto shift = [](Align a, double size) {
-      return a == Align::Start ? 0.0 : a == Align::Centre ? size / 2 : size;
-    };
-    // Whole pixels keep glyph edges on the pixel grid: crisp and identical at any anchor.
-    const double x = std::round(anchor.x - shift(t.horizontal, w));
-    const double y = std::round(anchor.y - shift(t.vertical, h));
+    Text cut = t;  // placed as drawn: at most kMaxTextChars
+    if (cut.text.size() > text.size()) cut.text.resize(text.size());
+    const TextPlacement placed = placeText(cut, anchor);
+    const double x = placed.origin.x, y = placed.origin.y;
     if (t.box) {
-      const double pad = std::round(height * 0.3);
-      quad({x - pad, y - pad}, {x + w + pad, y - pad}, {x + w + pad, y + h + pad},
-           {x - pad, y + h + pad}, *t.box);
+      const Rect& b = placed.box;
+      quad({b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}, *t.box);
     }
     if (space_ == Space::Pixel || !clip_) {
       appendText(text, x, y, height, t.colour, out_);

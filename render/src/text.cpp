@@ -42,6 +42,18 @@ double textHeight(std::string_view text, double height) {
   return (lines * kLineUnits + kCapUnits) * height / kCapUnits;
 }
 
+TextPlacement placeText(const Text& t, Vec2 anchor) {
+  const double height = std::clamp(t.height, 1.0, 500.0);
+  const double w = textWidth(t.text, height), h = textHeight(t.text, height);
+  auto shift = [](Align a, double size) {
+    return a == Align::Start ? 0.0 : a == Align::Centre ? size / 2 : size;
+  };
+  const double x = std::round(anchor.x - shift(t.horizontal, w));
+  const double y = std::round(anchor.y - shift(t.vertical, h));
+  const double pad = t.box ? std::round(height * 0.3) : 0.0;
+  return {{x, y}, {x - pad, y - pad, x + w + pad, y + h + pad}};
+}
+
 void appendText(std::string_view text, double x, double y, double height, Rgba colour,
                 std::vector<Vertex>& out) {
   std::string s = printable(text);

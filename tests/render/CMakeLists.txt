@@ -2,11 +2,11 @@ vsss_test(test_render LABEL render
   SOURCES
     test_contact_sheet.cpp
     test_frame_input.cpp
+    test_frame_marks.cpp
     test_frame_scene.cpp
     test_histogram.cpp
     test_image.cpp
     test_backends.cpp
-    test_raster.cpp
     test_scene.cpp
     test_tessellate.cpp
     test_text.cpp

@@ -278,15 +278,14 @@ TEST_CASE("the backdrop is what every frame shares and world items stay out of t
   CHECK(s.world_clip->y0 == Approx(header[2].y));
   CHECK(s.world_clip->y1 == Approx(footer[0].y));
   CHECK(s.world_clip->width() == Approx(800.0));
-  // A robot on the bottom wall: its label would reach the footer band, and is cut at its top.
+  // A robot on the bottom wall: below it the label would reach the footer band, so it is placed
+  // inside the field view instead, and drawn whole.
   FrameInput low = test::sampleFrame();
   low.snapshot.world.robot(vsss::sim::Team::Blue, 2).pose = {{0.1, -0.61}, 0.0};
-  const Scene cut = buildFrameScene(low, {}, o);
-  DrawList label;
-  const auto at = static_cast<std::size_t>(cut.find("label blue 2") - cut.items.data());
-  tessellate(cut, label, at, at + 1);
-  REQUIRE_FALSE(label.triangles.empty());
-  float lowest = 0.0f;
-  for (const Vertex& v : label.triangles) lowest = std::max(lowest, v.y);
-  CHECK(lowest == Approx(cut.world_clip->y1));
+  const Scene moved = buildFrameScene(low, {}, o);
+  const Text& t = textOf(moved, "label blue 2");
+  const Rect box = placeText(t, moved.view.toPixel(t.anchor)).box;
+  CHECK(box.y1 <= moved.world_clip->y1);
+  CHECK(box.y0 >= moved.world_clip->y0);
+  CHECK(moved.find("leader blue 2") != nullptr);
 }

@@ -4,7 +4,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vsss/render/scene.h"
@@ -47,6 +49,8 @@ struct FrameOptions {
   Overlays overlays;
   bool header = true;   // false for contact-sheet tiles, captioned instead
   bool legend = false;  // a band at the bottom saying what each mark and overlay is
+  // The robot a failed expectation is about (a report's frames): ringed in palette::kSubject.
+  std::optional<std::pair<sim::Team, int>> subject;
   double robot_size = sim::RobotModel{}.size;    // m, side of the square
   double ball_radius = sim::BallModel{}.radius;  // m
 };

@@ -15,6 +15,8 @@ inline constexpr Rgba kRobotEdge{10, 10, 10};
 inline constexpr Rgba kHeading{10, 10, 10};
 inline constexpr Rgba kText{235, 235, 235};
 inline constexpr Rgba kLabelBox{0, 0, 0, 170};
+inline constexpr Rgba kSubject{0, 235, 255};      // the ring around a failed expectation's robot
+inline constexpr Rgba kBackwards{255, 255, 255};  // the velocity arrow of a robot reversing
 
 inline constexpr Rgba kBlue{30, 90, 255};
 inline constexpr Rgba kYellow{255, 215, 0};
