@@ -1,6 +1,8 @@
 // vsss scenario: runs scenario files, prints each expectation's result; 0 all pass, 1 an
 // expectation failed, 2 a bad file. --report DIR writes a failure report per failed scenario;
 // --seed N runs every file with seed N instead of its own (does it pass by luck?).
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -48,9 +50,9 @@ int runScenarioCommand(int argc, char** argv) {
         if (seed) s.seed = *seed;
         if (physics) s.physics = *physics;
         o.name = s.name;
+        const auto started = std::chrono::steady_clock::now();  // JUnit's time: wall seconds
         const ScenarioResult r = runScenario(s);
         o.passed = r.passed;
-        o.seconds = r.end_time;
         std::printf("scenario %s (%s), seed %llu\n", s.name.c_str(), file.c_str(),
                     static_cast<unsigned long long>(s.seed));
         for (const auto& e : r.expectations) {
@@ -61,6 +63,13 @@ int runScenarioCommand(int argc, char** argv) {
                         e.outcome == ExpectationResult::Outcome::Failed ? "at" : "met at", *e.time);
           if (!e.detail.empty()) std::printf(": %s", e.detail.c_str());
           std::printf("\n");
+        }
+        if (std::any_of(r.expectations.begin(), r.expectations.end(), [](const auto& e) {
+              return e.outcome == ExpectationResult::Outcome::NotReached;
+            })) {
+          std::printf(
+              "  (----: not decided, the run stopped at the failure: an always/never held until "
+              "then, an eventually had not reached its deadline)\n");
         }
         std::printf("  %s after %.2f s simulated\n", r.passed ? "PASSED" : "FAILED", r.end_time);
         if (!r.passed) {
@@ -83,6 +92,8 @@ int runScenarioCommand(int argc, char** argv) {
             std::printf("  report: %s\n", (dir / "index.html").string().c_str());
           }
         }
+        o.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       } catch (const std::invalid_argument& e) {
         std::cerr << "vsss scenario: error: " << e.what() << "\n";
         o.bad_file = true;

@@ -1,5 +1,6 @@
 // A tournament's summary.json, report.md, report.html and goal-difference histogram. The two
 // reports are rendered from one document model, so they always say the same thing.
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 
 #include "vsss/app/html.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/stats.h"
 #include "vsss/app/text_file.h"
 #include "vsss/app/tournament.h"
 #include "vsss/sim/physics_profiles.h"
@@ -92,6 +94,8 @@ struct Section {
 };
 struct Document {
   std::string title;
+  std::string headline;    // the verdict in one sentence, shown first
+  std::string written_by;  // "vsss VERSION" when the caller knows it
   std::vector<Section> sections;
 };
 
@@ -192,8 +196,76 @@ Section powerSection(const TournamentSummary& r) {
   return sec;
 }
 
+// The verdict a reader wants first: who scored more, by how much, and whether it is more than
+// chance (the same t-test as the goal-difference section).
+std::string headline(const std::string& a, const std::string& b, const TournamentSummary& r,
+                     bool vs_paper) {
+  if (r.games == 0) return "No games were played.";
+  const double n = r.games;
+  std::string text = fmt("%d games: %s won %.0f %%, tied %.0f %%, lost %.0f %%; ", r.games,
+                         a.c_str(), 100.0 * r.wins / n, 100.0 * r.ties / n, 100.0 * r.losses / n);
+  text += fmt("%s scored %+.2f goals per game against %s", a.c_str(), r.difference_mean, b.c_str());
+  if (r.ttest) {
+    const TTest& x = *r.ttest;
+    text += fmt(" (95 %% CI [%+.2f, %+.2f], two-sided p = %s): ", x.ci.low, x.ci.high,
+                pValue(x.p_two_sided).c_str());
+    text += x.p_two_sided < 0.05 ? std::string("a significant difference at the 5 % level, ") +
+                                       (x.mean > 0 ? a : b) + " is the stronger team."
+                                 : "no significant difference at the 5 % level.";
+  } else {
+    text += ".";
+  }
+  if (vs_paper) {
+    text += fmt(" The paper found %+.3f goals per game for BT (one-sided p = %.5f).",
+                paper::kDiffMean, paper::kP);
+  }
+  return text;
+}
+
+// Does a colour matter? The first policy's goal difference d is (policy effect + colour effect)
+// in the games it wears blue and (policy effect - colour effect) in those it wears yellow, so
+// the colour effect (what blue scores more than yellow per game) is half the difference of the
+// two groups' means: Welch's two-sample t-test of d by colour, its interval halved.
+struct ColourEffect {
+  double effect = 0.0;  // goals per game blue scores more than yellow
+  Interval ci;          // 95 %
+  double p = 1.0;       // two-sided
+};
+std::optional<ColourEffect> colourEffect(const std::vector<GameRecord>& games) {
+  std::array<std::vector<double>, 2> d;  // [0]: the first policy in blue, [1]: in yellow
+  for (const auto& g : games) {
+    d[g.plan.first_colour == sim::Team::Blue ? 0 : 1].push_back(g.difference());
+  }
+  if (d[0].size() < 2 || d[1].size() < 2) return std::nullopt;
+  const double m0 = mean(d[0]), m1 = mean(d[1]);
+  const double v0 = std::pow(sampleSd(d[0]), 2) / static_cast<double>(d[0].size());
+  const double v1 = std::pow(sampleSd(d[1]), 2) / static_cast<double>(d[1].size());
+  const double se = std::sqrt(v0 + v1);
+  ColourEffect c;
+  c.effect = (m0 - m1) / 2;
+  if (!(se > 0.0)) {
+    c.ci = {c.effect, c.effect};
+    c.p = m0 == m1 ? 1.0 : 0.0;
+    return c;
+  }
+  const double df = (v0 + v1) * (v0 + v1) /
+                    (v0 * v0 / static_cast<double>(d[0].size() - 1) +
+                     v1 * v1 / static_cast<double>(d[1].size() - 1));
+  c.p = studentTwoSidedP((m0 - m1) / se, df);
+  // The 97.5 % quantile of Student's t by bisection on its two-sided p.
+  double lo = 0.0, hi = 1000.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = (lo + hi) / 2;
+    (studentTwoSidedP(mid, df) > 0.05 ? lo : hi) = mid;
+  }
+  const double half = lo * se / 2;
+  c.ci = {c.effect - half, c.effect + half};
+  return c;
+}
+
 Document buildReport(const TournamentSettings& s, const Shard& shard, const TournamentSummary& r,
-                     const std::optional<std::string>& no_plot) {
+                     const std::optional<std::string>& no_plot,
+                     const std::vector<GameRecord>& games, const std::optional<RunInfo>& run) {
   const std::string a = label(s, 0), b = label(s, 1);
   // The paper's column only where the comparison means something.
   const bool vs_paper = s.first == "bt" && s.second == "fsm";
@@ -203,6 +275,8 @@ Document buildReport(const TournamentSettings& s, const Shard& shard, const Tour
 
   Document d;
   d.title = "Tournament: " + a + " vs " + b;
+  d.headline = headline(a, b, r, vs_paper);
+  if (run && !run->tool_version.empty()) d.written_by = "vsss " + run->tool_version;
   Section intro{"Setup", {}};
   intro.blocks.push_back(Paragraph{
       fmt("%d games", r.games) +
@@ -356,6 +430,17 @@ Document buildReport(const TournamentSettings& s, const Shard& shard, const Tour
                                   fmt("%+.4f", r.difference_by_side[0])},
                                  {"defending +x first", std::to_string(r.games_by_side[1]),
                                   fmt("%+.4f", r.difference_by_side[1])}}});
+  if (const auto colour = colourEffect(games)) {
+    const ColourEffect& c = *colour;
+    checks.blocks.push_back(Paragraph{
+        fmt("Colour effect: per game, blue scored %+.3f goals more than yellow (95 %% CI [%+.3f, "
+            "%+.3f], Welch's t-test of %s's goal difference wearing blue against wearing yellow, "
+            "two-sided p = %s): %s. Half the difference of the two rows above: each policy wears "
+            "each colour equally often, so a colour that does not matter gives 0.",
+            c.effect, c.ci.low, c.ci.high, a.c_str(), pValue(c.p).c_str(),
+            c.p < 0.05 ? "a significant colour effect at the 5 % level"
+                       : "no significant colour effect at the 5 % level")});
+  }
   checks.blocks.push_back(Table{{"Restarts taken", a, b},
                                 {{"Penalty kicks", std::to_string(r.fouls.penalty_kicks[0]),
                                   std::to_string(r.fouls.penalty_kicks[1])},
@@ -370,7 +455,8 @@ Document buildReport(const TournamentSettings& s, const Shard& shard, const Tour
 }
 
 std::string markdown(const Document& d) {
-  std::string out = "# " + d.title + "\n";
+  std::string out = "# " + d.title + "\n\n**" + d.headline + "**\n";
+  if (!d.written_by.empty()) out += "\nWritten by " + d.written_by + ".\n";
   for (const auto& s : d.sections) {
     out += "\n## " + s.title + "\n";
     for (const auto& block : s.blocks) {
@@ -416,9 +502,14 @@ std::string html(const Document& d) {
       "</title>\n<style>\nbody{font-family:sans-serif;max-width:60em;margin:2em auto;}\n"
       "table{border-collapse:collapse;margin:1em 0;}\n"
       "td,th{border:1px solid #ccc;padding:0.3em 0.7em;text-align:right;}\n"
-      "td:first-child,th:first-child{text-align:left;}\nth{background:#eee;}\n</style>\n"
+      "td:first-child,th:first-child{text-align:left;}\nth{background:#eee;}\n"
+      ".verdict{font-size:1.15em;background:#f3f6ff;border-left:4px solid #36f;"
+      "padding:.6em 1em;}\nimg{max-width:100%;}\n</style>\n"
       "</head>\n<body>\n<h1>" +
-      escapeHtml(d.title) + "</h1>\n";
+      escapeHtml(d.title) + "</h1>\n<p class=\"verdict\"><strong>" + escapeHtml(d.headline) +
+      "</strong></p>\n" +
+      (d.written_by.empty() ? std::string()
+                            : "<p>Written by " + escapeHtml(d.written_by) + ".</p>\n");
   for (const auto& s : d.sections) {
     out += "<h2>" + escapeHtml(s.title) + "</h2>\n";
     for (const auto& block : s.blocks) {
@@ -716,9 +807,17 @@ std::optional<std::string> drawHistogram(const std::filesystem::path& out,
   for (const auto& g : games) differences.push_back(g.difference());
   const std::string title = "Goal difference per game (" + label(s, 0) + " - " + label(s, 1) +
                             "), " + std::to_string(games.size()) + " games";
+  render::ReferenceDistribution reference;
+  const bool vs_paper = s.first == "bt" && s.second == "fsm";
+  if (vs_paper) {  // the paper's figure, for BT vs FSM only (as its table column)
+    reference.label = fmt("paper: %d games", paper::kGames);
+    for (auto [value, count] : paper::kHistogram) {
+      reference.bins.emplace_back(value, count / static_cast<double>(paper::kGames));
+    }
+  }
   try {
-    render::writeGoalDifferenceHistogram(differences, title,
-                                         (out / "goal_difference.png").string());
+    render::writeGoalDifferenceHistogram(differences, title, (out / "goal_difference.png").string(),
+                                         800, 600, vs_paper ? &reference : nullptr);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vsss: warning: goal_difference.png not drawn: %s\n", e.what());
     return std::string(e.what());
@@ -737,7 +836,7 @@ void writeTournamentReport(const std::string& dir, const TournamentSettings& s, 
   for (const auto& g : games) simulated += g.time;
   writeTextFile(out / "summary.json", summaryJson(s, shard, r, simulated, run).dump(2) + "\n");
   const auto no_plot = drawHistogram(out, s, games);
-  const Document report = buildReport(s, shard, r, no_plot);
+  const Document report = buildReport(s, shard, r, no_plot, games, run);
   writeTextFile(out / "report.md", markdown(report));
   writeTextFile(out / "report.html", html(report));
 }

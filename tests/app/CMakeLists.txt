@@ -6,6 +6,7 @@ vsss_test(test_app LABEL app
     test_stats.cpp
     test_tournament.cpp
     test_tournament_files.cpp
+    test_tournament_report.cpp
     test_cmd_tournament.cpp
     test_input.cpp
     test_extending.cpp

@@ -1,10 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "vsss/app/scenario.h"
 #include "vsss/app/scenario_report.h"
@@ -57,7 +61,20 @@ TEST_CASE("a failing scenario's report has its frames, trace, transitions and HT
   // Statuses a person can read: the unmet goal and the check that held until the failure.
   CHECK(html.find("not met (3.02 s)") != std::string::npos);
   CHECK(html.find("held until 3.02 s") != std::string::npos);
-  CHECK(html.find("----") == std::string::npos);
+  // The console's "----" appears only where the status note explains it.
+  const bool dashes_explained = html.find("----") == html.find("<code>----</code>") + 6;
+  CHECK(dashes_explained);
+  // The failing frame is shown at its own size, not shrunk by the page's CSS.
+  CHECK(html.find("width:560px") == std::string::npos);
+  CHECK(html.find("class=\"big\" src=\"frames/frame_") != std::string::npos);
+  CHECK(html.find("width=\"800\" height=\"700\" alt=\"the failing frame\"") != std::string::npos);
+  // The timeline scales with the page, says its unit, and labels the restart in force at 0 s.
+  CHECK(html.find("<svg class=\"timeline\" viewBox=") != std::string::npos);
+  CHECK(html.find("<svg width=\"1000\"") == std::string::npos);
+  CHECK(html.find(">time (s)</text>") != std::string::npos);
+  // Which bound broke, in words.
+  CHECK(html.find("goals by blue had to reach &gt;= 1 by 3.00 s; it got no higher than 0") !=
+        std::string::npos);
   // The replay command sits above everything else but the title and description.
   CHECK(html.find("class=\"replay\"") < html.find("<h2>"));
   // The timeline marks the failure; the plot shows blue's goals against the limit of one.
@@ -68,6 +85,9 @@ TEST_CASE("a failing scenario's report has its frames, trace, transitions and HT
   CHECK(html.find("<td>roles</td>") != std::string::npos);
   CHECK(html.find("<td>transition</td><td>bt Coach") != std::string::npos);
   CHECK(html.find("<tr class=\"failure\">") != std::string::npos);
+  // Nodes going back to IDLE are one row per tick and team, not one row each.
+  CHECK(html.find("-&gt; IDLE</td>") == std::string::npos);
+  CHECK(html.find("back to IDLE (") != std::string::npos);
   // Every frame is linked, the failing one marked and shown large.
   CHECK(html.find("href=\"frames/frame_000000.png\"") != std::string::npos);
   CHECK(html.find("class=\"FAIL\" href=\"frames/frame_") != std::string::npos);
@@ -135,6 +155,82 @@ TEST_CASE("the failure report renders in headless Chromium as a page with conten
   CHECK(dark_top > 2000);
 }
 
+namespace {
+// The timeline's FAIL label: where its text starts and ends, in the SVG's px, at 8 px per
+// character (13 px bold sans-serif averages less), whatever its text-anchor.
+std::pair<double, double> failLabelExtent(const std::string& html) {
+  const auto at = html.find("font-weight=\"bold\">FAIL ");
+  REQUIRE(at != std::string::npos);
+  const auto tag = html.rfind("<text x=\"", at);
+  REQUIRE(tag != std::string::npos);
+  const double x = std::stod(html.substr(tag + 9));
+  const auto a = html.find("text-anchor=\"", tag) + 13;
+  const std::string anchor = html.substr(a, html.find('"', a) - a);
+  const auto text = html.find('>', at) + 1;
+  const double width = 8.0 * static_cast<double>(html.find('<', text) - text);
+  const double start = anchor == "start" ? x : anchor == "end" ? x - width : x - width / 2;
+  return {start, start + width};
+}
+}  // namespace
+
+TEST_CASE("a failure at the first tick: the goal not reached, the robot ringed, a readable plot") {
+  const Scenario s =
+      loadScenario(std::string(VSSS_SOURCE_DIR) + "/tests/scenario/failing/fails_at_once.yaml");
+  const ScenarioResult r = runScenario(s);
+  REQUIRE(r.failed);
+  REQUIRE(r.failure_tick <= 2);
+  const fs::path dir = fs::path(VSSS_BINARY_DIR) / "test-reports" / "fails_at_once";
+  fs::remove_all(dir);
+  writeFailureReport(s, r, dir.string());
+  const std::string html = slurp(dir / "index.html");
+  // The goal whose deadline (5 s) the run never reached is not a second failure.
+  CHECK(html.find("not reached: the run stopped at ") != std::string::npos);
+  CHECK(html.find("before its deadline 5.00 s") != std::string::npos);
+  CHECK(html.find("class=\"FAIL\">not met") == std::string::npos);
+  CHECK(html.find("<b>not reached</b>") != std::string::npos);
+  // The robot it is about is named under the frame and ringed in it.
+  CHECK(html.find("ringed in cyan: blue robot 1") != std::string::npos);
+  const vsss::render::Image frame =
+      vsss::render::readPng((dir / "frames" / "frame_000000.png").string());
+  std::size_t ring = 0;
+  for (std::size_t i = 0; i + 3 < frame.rgba.size(); i += 4) {
+    ring += frame.rgba[i] == 0 && frame.rgba[i + 1] == 235 && frame.rgba[i + 2] == 255 ? 1 : 0;
+  }
+  CHECK(ring > 100);
+  // The bound: the distance outside the box had to stay <= 0.
+  CHECK(html.find("had to stay &lt;= 0; it was ") != std::string::npos);
+  // The plot: one sample at the start, but a time axis over the frames' window with distinct
+  // tick labels, and a value axis on round steps.
+  const auto plot = html.find("aria-label=\"plot\"");
+  REQUIRE(plot != std::string::npos);
+  const std::string svg = html.substr(plot, html.find("</svg>", plot) - plot);
+  std::set<std::string> labels;
+  for (auto at = svg.find("text-anchor=\"middle\">"); at != std::string::npos;
+       at = svg.find("text-anchor=\"middle\">", at + 1)) {
+    labels.insert(svg.substr(at + 21, svg.find('<', at) - at - 21));
+  }
+  CHECK(labels.size() >= 4);
+  CHECK(svg.find("0.000") == std::string::npos);
+  CHECK(svg.find("<circle") != std::string::npos);  // the few samples are dots
+  // The FAIL label stays inside the picture.
+  const auto [x0, x1] = failLabelExtent(html);
+  CHECK(x0 >= 0);
+  CHECK(x1 <= 1000);
+}
+
+TEST_CASE("the timeline's FAIL label near the right end reads to the left, inside the picture") {
+  const Scenario s =
+      loadScenario(std::string(VSSS_SOURCE_DIR) + "/tests/scenario/failing/idle_never_scores.yaml");
+  ScenarioResult r = runScenario(s);
+  r.failure_time = r.end_time;  // as when the failure is the last thing recorded
+  const fs::path dir = fs::path(VSSS_BINARY_DIR) / "test-reports" / "fail_at_end";
+  fs::remove_all(dir);
+  writeFailureReport(s, r, dir.string());
+  const auto [x0, x1] = failLabelExtent(slurp(dir / "index.html"));
+  CHECK(x0 >= 0);
+  CHECK(x1 <= 1000);  // centred on the failure at the right end, it reached 1060
+}
+
 TEST_CASE("JUnit XML counts failures and errors") {
   const fs::path path = fs::path(VSSS_BINARY_DIR) / "test-reports" / "junit.xml";
   fs::create_directories(path.parent_path());
@@ -145,6 +241,24 @@ TEST_CASE("JUnit XML counts failures and errors") {
   const std::string xml = slurp(path);
   CHECK(xml.find("tests=\"3\" failures=\"1\" errors=\"1\"") != std::string::npos);
   CHECK(xml.find("<failure message=\"eventually: x &lt;y&gt;\"/>") != std::string::npos);
+}
+
+TEST_CASE("JUnit time is the wall time a run took, not the simulated seconds") {
+  const fs::path dir = fs::path(VSSS_BINARY_DIR) / "test-reports" / "junit-time";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string xml = (dir / "junit.xml").string();
+  // idle_never_scores simulates 3.5 s; running it takes a fraction of that here.
+  const std::string command =
+      std::string("'") + VSSS_BINARY_DIR + "/app/vsss' scenario '" + VSSS_SOURCE_DIR +
+      "/tests/scenario/failing/idle_never_scores.yaml' --junit '" + xml + "' >/dev/null 2>&1";
+  CHECK(WEXITSTATUS(std::system(command.c_str())) == 1);
+  const std::string text = slurp(xml);
+  const auto at = text.find("time=\"");
+  REQUIRE(at != std::string::npos);
+  const double seconds = std::stod(text.substr(at + 6));
+  CHECK(seconds > 0.0);
+  CHECK(seconds < 3.0);  // a simulated time would read 3.5
 }
 
 TEST_CASE("a scenario ends early once every eventually goal holds") {

@@ -196,6 +196,9 @@ std::string summaryLine(const TournamentSettings& s, const TournamentSummary& r)
 struct RunInfo {
   int jobs = 1;
   double wall_seconds = 0.0;
+  // What wrote the reports (`vsss --version`'s text); report.md/.html say "Written by vsss
+  // VERSION" when it is set. Left empty until the version string exists.
+  std::string tool_version;
 };
 
 // The output directory of a tournament (or shard, or merge):
