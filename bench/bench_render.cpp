@@ -4,8 +4,9 @@
 // plus a PNG written by stb_image_write with zlib at several levels (the project's default,
 // PngOptions{}, is level 1). Set LP_NUM_THREADS=0 to keep llvmpipe on the calling thread (one
 // core). Usage: bench_render [frames per measurement, default 200] [output PNG, default /tmp/...]
+#include <time.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +21,16 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// CPU time of the process, not wall time: on a machine shared with other jobs the wall clock
+// mostly measures the others. With LP_NUM_THREADS=0 all the drawing is on this thread, so this
+// is one core's time per frame.
+struct Clock {
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+};
 using namespace vsss::render;
 using vsss::sim::Team;
 
@@ -59,7 +69,7 @@ double bestFps(int frames, auto&& draw) {
   for (int r = 0; r < kRounds; ++r) {
     const auto start = Clock::now();
     for (int k = 0; k < frames; ++k) draw(k);
-    best = std::max(best, frames / std::chrono::duration<double>(Clock::now() - start).count());
+    best = std::max(best, frames / (Clock::now() - start));
   }
   return best;
 }

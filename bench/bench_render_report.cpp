@@ -3,6 +3,8 @@
 // call, best of a few rounds. The goal (docs/RENDER.md): a report of about 60 frames in under
 // 2 s. Usage: bench_render_report [scenario file, default tests/scenario/failing/
 // idle_never_scores.yaml] [output directory, default /tmp/...]
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -38,8 +40,10 @@ int main(int argc, char** argv) {
   for (const auto& e : fs::directory_iterator(dir / "frames")) {
     frames += e.path().filename().string().rfind("frame_", 0) == 0 ? 1 : 0;
   }
-  std::printf("failure report of %s: %zu frames + sheet + legend + page in %.2f s (best of 3)\n",
-              s.name.c_str(), frames, best);
+  std::printf(
+      "failure report of %s: %zu frames + sheet + legend + page in %.2f s wall, %.2f s CPU "
+      "(best of 3)\n",
+      s.name.c_str(), frames, best, best_cpu);
   fs::remove_all(dir);
   return 0;
 }
