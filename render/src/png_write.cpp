@@ -17,9 +17,8 @@ thread_local int zlib_level = 1;  // the level of the PNG this thread is writing
 
 // One zlib stream per thread, reset between images: starting a stream allocates (and the
 // kernel zeroes) a quarter MiB of window and hash tables, more than a frame's deflate costs.
-// Z_RLE (zlib's run-length strategy, matches at distance one only) is what Up-filtered frames
-// need: their rows are mostly zeros, and it deflates them several times faster than the
-// default strategy for a file a few KiB larger (bench_render).
+// The default strategy: Z_RLE took as long on an Up-filtered frame (4.8 against 4.6 ms of
+// CPU) for a file 60 % larger.
 class Deflater {
  public:
   ~Deflater() {
@@ -31,7 +30,7 @@ class Deflater {
     } else {
       if (started_) deflateEnd(&z_);
       z_ = {};
-      started_ = deflateInit2(&z_, level, Z_DEFLATED, 15, 8, Z_RLE) == Z_OK;
+      started_ = deflateInit(&z_, level) == Z_OK;
       if (!started_) return nullptr;
       level_ = level;
     }
