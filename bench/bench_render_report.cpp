@@ -28,11 +28,20 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s passed: no failure report to time\n", file.c_str());
     return 2;
   }
-  double best = 1e9;
+  // Wall time, and the process's CPU time (all threads: llvmpipe's too), which a machine
+  // shared with other jobs inflates less.
+  auto cpu = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  double best = 1e9, best_cpu = 1e9;
   for (int round = 0; round < 3; ++round) {
     fs::remove_all(dir);
     const auto start = std::chrono::steady_clock::now();
+    const double start_cpu = cpu();
     (void)vsss::app::writeFailureReport(s, r, dir.string());
+    best_cpu = std::min(best_cpu, cpu() - start_cpu);
     best = std::min(
         best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
