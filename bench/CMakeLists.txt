@@ -36,3 +36,8 @@ vsss_target_defaults(bench_attack_battery)
 add_executable(bench_reach_battery bench_reach_battery.cpp)
 target_link_libraries(bench_reach_battery PRIVATE vsss_app)
 vsss_target_defaults(bench_reach_battery)
+
+add_executable(bench_render_report bench_render_report.cpp)
+target_link_libraries(bench_render_report PRIVATE vsss_app)
+target_compile_definitions(bench_render_report PRIVATE VSSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vsss_target_defaults(bench_render_report)
