@@ -38,6 +38,7 @@ find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)       # Boost.Math (header-only): the t distribution
 find_package(nlohmann_json 3 REQUIRED)
+find_package(LibLZMA REQUIRED)        # vsss stats reads FIRASim frames logs (.csv.xz)
 
 add_subdirectory(sim)
 add_subdirectory(strategy)

@@ -7,6 +7,8 @@ vsss_library(vsss_app
     src/calibration_fit.cpp
     src/cli.cpp
     src/frames.cpp
+    src/game_log.cpp
+    src/game_stats.cpp
     src/html.cpp
     src/input.cpp
     src/match_report.cpp
@@ -24,7 +26,7 @@ vsss_library(vsss_app
     src/tournament_report.cpp
     src/tournament_summary.cpp
   PUBLIC_LIBS vsss_sim vsss_strategy vsss_render cxxopts::cxxopts
-  PRIVATE_LIBS yaml-cpp Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE_LIBS LibLZMA::LibLZMA yaml-cpp Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 
 # The subcommands, one file each (app/src/commands.h), as a library: the vsss binary and the tests
 # that run a subcommand in-process link the same objects.
@@ -37,6 +39,7 @@ add_library(vsss_commands STATIC
   src/cmd_replay.cpp
   src/cmd_scenario.cpp
   src/cmd_sim.cpp
+  src/cmd_stats.cpp
   src/cmd_tournament.cpp
   src/cmd_serve.cpp
   src/cmd_play.cpp

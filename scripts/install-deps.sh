@@ -8,6 +8,7 @@ packages=(
   libbox2d-dev libeigen3-dev catch2 libcxxopts-dev
   libtinyxml2-dev libyaml-cpp-dev nlohmann-json3-dev libboost-math-dev
   libosmesa6-dev libstb-dev zlib1g-dev
+  liblzma-dev  # vsss stats reads FIRASim frames logs (.csv.xz)
   clang libclang-rt-14-dev  # the libFuzzer targets (docs/INPUT.md#fuzzing), run briefly by CI
   libprotobuf-dev protobuf-compiler python3-protobuf  # app/net: the league's protocols
   chromium  # the report page test screenshots it headless (skips when absent)

@@ -29,6 +29,7 @@ constexpr Subcommand kSubcommands[] = {
     {"play", "play one team as a FIRASim/VSSReferee client", vsss::app::runPlay},
     {"calibrate", "replay FIRASim traces in our world; compare figures, fit the physics",
      vsss::app::runCalibrate},
+    {"stats", "game statistics of recordings or FIRASim frames logs", vsss::app::runStats},
 };
 
 void printUsage(std::ostream& out) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/non_central_t.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
@@ -158,6 +159,18 @@ Interval wilsonInterval(std::size_t successes, std::size_t n, double confidence)
   // In exact arithmetic 0/n gives a low end of 0 and n/n a high end of 1; rounding would not.
   return {successes == 0 ? 0.0 : std::max(0.0, centre - half),
           successes == n ? 1.0 : std::min(1.0, centre + half)};
+}
+
+Interval poissonRateInterval(std::size_t count, double exposure, double confidence) {
+  if (!(exposure > 0.0)) throw std::invalid_argument("a Poisson rate needs exposure > 0");
+  checkConfidence(confidence);
+  const double a = (1.0 - confidence) / 2.0, k = static_cast<double>(count);
+  const double low =
+      count == 0 ? 0.0 : boost::math::quantile(boost::math::chi_squared(2.0 * k), a) / 2.0;
+  const double high =
+      boost::math::quantile(boost::math::complement(boost::math::chi_squared(2.0 * k + 2.0), a)) /
+      2.0;
+  return {low / exposure, high / exposure};
 }
 
 }  // namespace vsss::app

@@ -3,7 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vsss/sim/touch.h"
+
 namespace vsss::sim {
+
+double distanceToSquare(const Pose& robot, double half, Vec2 p) {
+  const Vec2 local = rotate(p - robot.position, -robot.heading);
+  const double dx = std::max(std::fabs(local.x) - half, 0.0);
+  const double dy = std::max(std::fabs(local.y) - half, 0.0);
+  return std::hypot(dx, dy);
+}
 
 double MatchStatistics::possessionShare(Team t) const {
   const double total = team[0].possession + team[1].possession;
@@ -25,10 +34,7 @@ std::optional<Team> MatchStatisticsRecorder::toucher(const WorldState& s) const 
       const Vec2 d = s.ball.position - r.pose.position;
       const double reach = robot_half_ * std::sqrt(2.0) + best;
       if (d.x * d.x + d.y * d.y > reach * reach) continue;
-      const Vec2 local = rotate(s.ball.position - r.pose.position, -r.pose.heading);
-      const double dx = std::max(std::fabs(local.x) - robot_half_, 0.0);
-      const double dy = std::max(std::fabs(local.y) - robot_half_, 0.0);
-      const double gap = std::hypot(dx, dy);
+      const double gap = distanceToSquare(r.pose, robot_half_, s.ball.position);
       if (gap <= best) {
         best = gap;
         who = t;

@@ -58,4 +58,8 @@ double detectableEffect(double sd, long n, double alpha = 0.05, double power = 0
 // std::invalid_argument when n == 0, successes > n or confidence is outside (0, 1).
 Interval wilsonInterval(std::size_t successes, std::size_t n, double confidence = 0.95);
 
+// Exact (Garwood) interval of a Poisson rate: `count` events over `exposure` (> 0, any unit),
+// from the chi-square distribution; per unit of exposure.
+Interval poissonRateInterval(std::size_t count, double exposure, double confidence = 0.95);
+
 }  // namespace vsss::app
