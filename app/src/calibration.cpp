@@ -77,17 +77,19 @@ class SidecarReader {
   }
 
   TraceSetup read(const YAML::Node& root) const {
-    keys(root, "a trace sidecar", {"kind", "frame", "robot", "ball", "commands"});
+    keys(root, "a trace sidecar",
+         {"kind", "frame", "robot", "ball", "commands", "robot2", "commands2"});
     TraceSetup s;
     const YAML::Node kind = root["kind"];
     if (!kind || !kind.IsScalar()) fail(root, "a trace sidecar needs 'kind'");
     s.kind = kind.Scalar();
     static const std::vector<std::string> kinds = {
-        "ball_roll", "ball_wall", "robot_straight", "robot_spin", "robot_hits_ball", "robot_wall"};
+        "ball_roll",  "ball_wall", "robot_straight",  "robot_spin", "robot_hits_ball", "robot_wall",
+        "robot_push", "ball_push", "ball_into_robot", "robot_arc",  "spin_kick"};
     if (std::find(kinds.begin(), kinds.end(), s.kind) == kinds.end()) {
       fail(kind, "unknown kind '" + s.kind +
                      "' (ball_roll, ball_wall, robot_straight, robot_spin, robot_hits_ball, "
-                     "robot_wall)");
+                     "robot_wall, robot_push, ball_push, ball_into_robot, robot_arc, spin_kick)");
     }
     if (const YAML::Node f = root["frame"]) {
       s.frame = number(f, "frame");
@@ -108,28 +110,37 @@ class SidecarReader {
       }
       s.ball = ball;
     }
-    if (const YAML::Node cs = root["commands"]) {
-      if (!cs.IsSequence()) fail(cs, "commands must be a list");
-      for (const auto& c : cs) {
-        keys(c, "a command", {"at", "wheels"});
-        if (!c["at"] || !c["wheels"]) fail(c, "a command needs 'at' and 'wheels'");
-        TimedCommand tc;
-        tc.at = number(c["at"], "at");
-        if (tc.at < 0.0) fail(c["at"], "at must be >= 0");
-        if (!s.commands.empty() && tc.at < s.commands.back().at) {
-          fail(c["at"], "commands must be in time order");
-        }
-        const auto w = numbers(c["wheels"], "wheels (left, right in rad/s)", 2);
-        tc.wheels = {w[0], w[1]};
-        s.commands.push_back(tc);
-      }
+    if (const YAML::Node r = root["robot2"]) {
+      const auto v = numbers(r, "robot2 (x, y, heading in degrees)", 3);
+      s.robot2 = sim::Pose{{v[0], v[1]}, v[2] * kDegrees};
     }
+    if (const YAML::Node cs = root["commands"]) s.commands = commandList(cs);
+    if (const YAML::Node cs = root["commands2"]) s.commands2 = commandList(cs);
     if (!s.robot && !s.ball) fail(root, "a trace sidecar places a robot, a ball or both");
     if (!s.commands.empty() && !s.robot) fail(root, "commands need a placed robot");
+    if (!s.commands2.empty() && !s.robot2) fail(root, "commands2 need a placed robot2");
+    if (s.kind == "robot_push" && !s.robot2) fail(root, "a robot_push trace needs robot2");
     return s;
   }
 
  private:
+  std::vector<TimedCommand> commandList(const YAML::Node& cs) const {
+    if (!cs.IsSequence()) fail(cs, "commands must be a list");
+    std::vector<TimedCommand> out;
+    for (const auto& c : cs) {
+      keys(c, "a command", {"at", "wheels"});
+      if (!c["at"] || !c["wheels"]) fail(c, "a command needs 'at' and 'wheels'");
+      TimedCommand tc;
+      tc.at = number(c["at"], "at");
+      if (tc.at < 0.0) fail(c["at"], "at must be >= 0");
+      if (!out.empty() && tc.at < out.back().at) fail(c["at"], "commands must be in time order");
+      const auto w = numbers(c["wheels"], "wheels (left, right in rad/s)", 2);
+      tc.wheels = {w[0], w[1]};
+      out.push_back(tc);
+    }
+    return out;
+  }
+
   std::string file_;
 };
 
@@ -334,6 +345,64 @@ void robotWallFigures(const std::vector<TraceFrame>& fr, std::vector<NamedValue>
   out.push_back({"wall rebound / incoming", "1", rebound / forwardSpeed(fr[k_hit - 1])});
 }
 
+// ---- contact figures ----
+
+double travel(sim::Vec2 from, sim::Vec2 to) {
+  return sim::norm(to - from);
+}
+
+// The heading's total turn (rad, signed), unwrapped frame by frame.
+double headingTurn(const std::vector<TraceFrame>& fr) {
+  double turn = 0.0;
+  for (std::size_t k = 1; k < fr.size(); ++k) {
+    turn += std::remainder(fr[k].robot.heading - fr[k - 1].robot.heading, 2 * sim::kPi);
+  }
+  return turn;
+}
+
+void robotPushFigures(const std::vector<TraceFrame>& fr, std::vector<NamedValue>& out) {
+  out.push_back({"robot travel", "m", travel(fr.front().robot.position, fr.back().robot.position)});
+  out.push_back(
+      {"robot 2 shoved", "m", travel(fr.front().robot2.position, fr.back().robot2.position)});
+}
+
+void ballPushFigures(const std::vector<TraceFrame>& fr, std::vector<NamedValue>& out) {
+  out.push_back({"ball travel", "m", travel(fr.front().ball, fr.back().ball)});
+  out.push_back({"robot travel", "m", travel(fr.front().robot.position, fr.back().robot.position)});
+  out.push_back({"robot turn", "deg", std::abs(headingTurn(fr)) / kDegrees, 2.0});
+}
+
+void ballIntoRobotFigures(const std::vector<TraceFrame>& fr, std::vector<NamedValue>& out) {
+  const auto speed = [](const TraceFrame& f) { return speedOf(f.ball_velocity); };
+  out.push_back({"ball speed 0.3 s after placement", "m/s", at(fr, 0.3, speed)});
+  // The hit: the first frame at which the ball lost half its speed.
+  std::size_t k_hit = 0;
+  for (std::size_t k = 1; k < fr.size() && !k_hit; ++k) {
+    if (speed(fr[k - 1]) > 0.1 && speed(fr[k]) < 0.5 * speed(fr[k - 1])) k_hit = k;
+  }
+  if (k_hit) {
+    const sim::Vec2 in = fr[k_hit - 1].ball_velocity;
+    double back = 0.0;
+    for (std::size_t k = k_hit; k < std::min(fr.size(), k_hit + 5); ++k) {
+      back = std::max(back, -sim::dot(fr[k].ball_velocity, in) / sim::norm(in));
+    }
+    out.push_back({"rebound / incoming speed", "1", back / sim::norm(in), 0.05});
+  }
+  out.push_back({"ball travel", "m", travel(fr.front().ball, fr.back().ball)});
+}
+
+void arcFigures(const std::vector<TraceFrame>& fr, std::vector<NamedValue>& out) {
+  out.push_back({"robot travel", "m", travel(fr.front().robot.position, fr.back().robot.position)});
+  out.push_back({"robot turn", "deg", std::abs(headingTurn(fr)) / kDegrees});
+}
+
+void spinKickFigures(const std::vector<TraceFrame>& fr, std::vector<NamedValue>& out) {
+  double peak = 0.0;
+  for (const TraceFrame& f : fr) peak = std::max(peak, speedOf(f.ball_velocity));
+  out.push_back({"ball peak speed", "m/s", peak});
+  out.push_back({"ball travel", "m", travel(fr.front().ball, fr.back().ball)});
+}
+
 double rms(const std::vector<TraceFrame>& a, const std::vector<TraceFrame>& b, bool robot) {
   double sum = 0.0;
   const std::size_t n = std::min(a.size(), b.size());
@@ -370,6 +439,16 @@ Trace readTrace(const std::string& csv_path) {
                      "robot_vx, robot_vy, robot_omega");
   }
   tr.has_robot = robot_found == 6;
+  const char* robot2_cols[] = {"robot2_x",  "robot2_y",  "robot2_theta",
+                               "robot2_vx", "robot2_vy", "robot2_omega"};
+  int robot2_found = 0;
+  for (const char* c : robot2_cols) robot2_found += col.count(c) ? 1 : 0;
+  if (robot2_found != 0 && robot2_found != 6) {
+    throw TraceError(csv_path +
+                     ":1: the second robot needs all of robot2_x, robot2_y, robot2_theta, "
+                     "robot2_vx, robot2_vy, robot2_omega");
+  }
+  tr.has_robot2 = robot2_found == 6;
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
@@ -389,6 +468,10 @@ Trace readTrace(const std::string& csv_path) {
       f.robot = {{num("robot_x"), num("robot_y")}, num("robot_theta")};
       f.robot_velocity = {num("robot_vx"), num("robot_vy")};
       f.robot_omega = num("robot_omega");
+    }
+    if (tr.has_robot2) {
+      f.robot2 = {{num("robot2_x"), num("robot2_y")}, num("robot2_theta")};
+      f.robot2_velocity = {num("robot2_vx"), num("robot2_vy")};
     }
     if (!tr.frames.empty() && !(f.t > tr.frames.back().t)) {
       throw TraceError(where + ": time must increase");
@@ -413,7 +496,10 @@ Trace readTrace(const std::string& csv_path) {
     throw TraceError(sidecar.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   tr.setup = r.read(root);
-  if (tr.setup.kind.rfind("robot", 0) == 0 && !tr.has_robot) {
+  if (tr.setup.robot2 && !tr.has_robot2) {
+    throw TraceError(csv_path + ": the sidecar places robot2 but the trace has no robot2 columns");
+  }
+  if ((tr.setup.robot || tr.setup.kind.rfind("robot", 0) == 0) && !tr.has_robot) {
     throw TraceError(csv_path + ": a " + tr.setup.kind + " trace needs the robot columns");
   }
   return tr;
@@ -437,22 +523,28 @@ std::vector<TraceFrame> replayTrace(const Trace& trace, const sim::SimConfig& ph
   }
   parked.ball = s.ball ? *s.ball : sim::BallState{{0.0, 0.45}, {0.0, 0.0}};
   if (s.robot) parked.robot(sim::Team::Blue, 0) = *s.robot;
+  if (s.robot2) parked.robot(sim::Team::Yellow, 0) = *s.robot2;
   w.place(parked);
 
   const auto frameOfState = [](const sim::WorldState& st, double t) {
     const sim::RobotState& r = st.robot(sim::Team::Blue, 0);
-    return TraceFrame{t,      st.ball.position, st.ball.velocity,
-                      r.pose, r.velocity,       r.angular_velocity};
+    const sim::RobotState& r2 = st.robot(sim::Team::Yellow, 0);
+    return TraceFrame{t,          st.ball.position,   st.ball.velocity, r.pose,
+                      r.velocity, r.angular_velocity, r2.pose,          r2.velocity};
+  };
+  const auto inForce = [&](const std::vector<TimedCommand>& list, std::size_t k) {
+    sim::WheelCommand now{};
+    for (const auto& cmd : list) {
+      if (frameOf(cmd.at, s.frame) + 1 <= k) now = cmd.wheels;
+    }
+    return now;
   };
   std::vector<TraceFrame> out;
   out.push_back(frameOfState(w.state(), trace.frames.front().t));
   for (std::size_t k = 1; k < trace.frames.size(); ++k) {
-    sim::WheelCommand now{};
-    for (const auto& cmd : s.commands) {
-      if (frameOf(cmd.at, s.frame) + 1 <= k) now = cmd.wheels;
-    }
     sim::Commands commands{};
-    commands[sim::index(sim::Team::Blue)][0] = now;
+    commands[sim::index(sim::Team::Blue)][0] = inForce(s.commands, k);
+    commands[sim::index(sim::Team::Yellow)][0] = inForce(s.commands2, k);
     w.step(commands);
     out.push_back(frameOfState(w.state(), trace.frames[k].t));
   }
@@ -471,12 +563,18 @@ std::vector<NamedValue> traceFigures(const Trace& trace, const std::vector<Trace
   if (k == "robot_hits_ball") hitFigures(trace, frames, out);
   if (k == "robot_hits_ball") wallFigures(frames, out);
   if (k == "robot_wall") robotWallFigures(frames, out);
+  if (k == "robot_push") robotPushFigures(frames, out);
+  if (k == "ball_push") ballPushFigures(frames, out);
+  if (k == "ball_into_robot") ballIntoRobotFigures(frames, out);
+  if (k == "robot_arc") arcFigures(frames, out);
+  if (k == "spin_kick") spinKickFigures(frames, out);
   return out;
 }
 
 bool Figure::ok() const {
   if (!std::isfinite(firasim)) return true;  // nothing to compare with
-  return std::isfinite(ours) && std::abs(ours - firasim) <= tolerance * std::abs(firasim);
+  return std::isfinite(ours) &&
+         std::abs(ours - firasim) <= std::max(tolerance * std::abs(firasim), floor);
 }
 
 bool TraceComparison::ok() const {
@@ -489,13 +587,14 @@ TraceComparison compareTrace(const Trace& trace, const sim::SimConfig& physics) 
   const auto ours = replayTrace(trace, physics);
   TraceComparison c;
   c.name = trace.name;
-  c.has_robot = trace.setup.kind.rfind("robot", 0) == 0;
+  c.has_robot = trace.has_robot && trace.setup.robot.has_value();
   c.rms_ball = rms(ours, trace.frames, false);
   if (c.has_robot) c.rms_robot = rms(ours, trace.frames, true);
   const auto theirs = traceFigures(trace, trace.frames);
   const auto mine = traceFigures(trace, ours);
   for (std::size_t i = 0; i < theirs.size(); ++i) {
     Figure f{theirs[i].name, theirs[i].unit, theirs[i].value, kNaN};
+    f.floor = theirs[i].floor;
     if (i < mine.size() && mine[i].name == theirs[i].name) f.ours = mine[i].value;
     c.figures.push_back(f);
   }

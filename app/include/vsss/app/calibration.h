@@ -27,6 +27,9 @@ struct TraceFrame {
   sim::Pose robot;
   sim::Vec2 robot_velocity;
   double robot_omega = 0.0;  // rad/s
+  // The second robot (yellow 0) of two-robot traces; zero otherwise.
+  sim::Pose robot2;
+  sim::Vec2 robot2_velocity;
 };
 
 struct TimedCommand {
@@ -37,18 +40,22 @@ struct TimedCommand {
 // What the replay needs, from the sidecar TRACE.yaml.
 struct TraceSetup {
   std::string kind;      // ball_roll, ball_wall, robot_straight, robot_spin, robot_hits_ball,
-                         // robot_wall
+                         // robot_wall; contacts: robot_push, ball_push, ball_into_robot,
+                         // robot_arc, spin_kick
   double frame = 0.016;  // s between frames
-  std::optional<sim::Pose> robot;      // blue 0's placement
-  std::optional<sim::BallState> ball;  // the ball's placement (else parked at rest)
-  std::vector<TimedCommand> commands;  // to blue 0
+  std::optional<sim::Pose> robot;       // blue 0's placement
+  std::optional<sim::BallState> ball;   // the ball's placement (else parked at rest)
+  std::vector<TimedCommand> commands;   // to blue 0
+  std::optional<sim::Pose> robot2;      // yellow 0's placement (two-robot traces)
+  std::vector<TimedCommand> commands2;  // to yellow 0
 };
 
 struct Trace {
   std::string name;  // the file's stem
   std::string path;
   TraceSetup setup;
-  bool has_robot = false;  // the CSV has the robot columns
+  bool has_robot = false;   // the CSV has the robot columns
+  bool has_robot2 = false;  // ... and robot2_* (yellow 0)
   std::vector<TraceFrame> frames;
 };
 
@@ -65,6 +72,7 @@ struct Figure {
   double firasim = 0.0;
   double ours = 0.0;
   double tolerance = 0.10;  // relative
+  double floor = 0.0;       // absolute, in the figure's unit: for figures that may be near 0
   bool ok() const;
 };
 
@@ -81,6 +89,7 @@ struct TraceComparison {
 struct NamedValue {
   std::string name, unit;
   double value;
+  double floor = 0.0;  // the figure's absolute tolerance (Figure::floor)
 };
 std::vector<NamedValue> traceFigures(const Trace& trace, const std::vector<TraceFrame>& frames);
 
