@@ -21,18 +21,6 @@ BallPlace ballPlace(const sim::FieldModel& field, double ball_radius, sim::Vec2 
   return to_side < to_end ? BallPlace::SideWall : BallPlace::EndWall;
 }
 
-namespace {
-
-bool wholeBallInGoal(const sim::FieldModel& field, double radius, sim::Vec2 p, sim::Side& side) {
-  if (std::fabs(p.y) >= field.goal_width / 2 || std::fabs(p.x) <= field.halfLength() + radius) {
-    return false;
-  }
-  side = p.x < 0 ? sim::Side::Left : sim::Side::Right;
-  return true;
-}
-
-}  // namespace
-
 GameStats gameStats(const GameLog& log, const sim::SimConfig& config) {
   const sim::FieldModel field;
   sim::SimConfig sizes = config;
@@ -42,7 +30,6 @@ GameStats gameStats(const GameLog& log, const sim::SimConfig& config) {
   const double touch = radius + sim::MatchStatisticsRecorder::kTouchGap;
   GameStats g;
   g.source = log.source;
-  bool was_in_goal = false;
   for (std::size_t i = 0; i < log.states.size(); ++i) {
     const sim::WorldState& s = log.states[i];
     if (i > 0) recorder.add(s, log.playing[i]);  // state 0 is the start, before any tick
@@ -58,15 +45,11 @@ GameStats gameStats(const GameLog& log, const sim::SimConfig& config) {
         ++g.penalty_kicks[sim::index(*c->team)];
       } else if (c->foul == sim::Foul::GoalKick && c->team) {
         ++g.goal_kicks[sim::index(*c->team)];
+      } else if (c->foul == sim::Foul::Kickoff && c->team && log.playing[i]) {
+        // A kickoff called in play follows a goal: the team that conceded kicks off.
+        ++g.goals[sim::index(sim::other(*c->team))];
       }
     }
-    sim::Side side = sim::Side::Left;
-    const bool in_goal = wholeBallInGoal(field, radius, s.ball.position, side);
-    if (in_goal && !was_in_goal && log.playing[i]) {
-      const sim::Team defender = side == sim::Side::Left ? s.left_team : sim::other(s.left_team);
-      ++g.goals[sim::index(sim::other(defender))];
-    }
-    was_in_goal = in_goal;
     if (!log.playing[i]) continue;
 
     const double speed = norm(s.ball.velocity);

@@ -69,10 +69,10 @@ TEST_CASE("a recording's statistics are the match loop's own, restarts included"
   int free_ball_places = 0;
   for (int k : g.free_ball_places) free_ball_places += k;
   CHECK(free_ball_places == free_balls);
-  // Goals: the ball wholly in a goal in play, which is when the world's score counts one.
-  const sim::Score& score = match.recording()->snapshots.back().world.score;
-  CHECK(g.goals[0] == score.of(sim::Team::Blue));
-  CHECK(g.goals[1] == score.of(sim::Team::Yellow));
+  // Goals: the referee's, a kickoff called in play.
+  REQUIRE(result.score.of(sim::Team::Blue) + result.score.of(sim::Team::Yellow) > 0);
+  CHECK(g.goals[0] == result.score.of(sim::Team::Blue));
+  CHECK(g.goals[1] == result.score.of(sim::Team::Yellow));
 }
 
 TEST_CASE("a FIRASim free ball: counted once, where the ball lay, and the still time before it") {

@@ -38,8 +38,10 @@ inline constexpr double kRobotContact = 0.085;
 
 struct GameStats {
   std::string source;
-  sim::MatchStatistics match;            // as in games.jsonl
-  std::array<int, sim::kTeams> goals{};  // by the scoring colour: the ball wholly in a goal in play
+  sim::MatchStatistics match;  // as in games.jsonl
+  // By the scoring colour: the referee's goals, each a KICKOFF called in play for the other team
+  // (VSSReferee and ours; VSSReferee calls a goal a little earlier: docs/SIM.md).
+  std::array<int, sim::kTeams> goals{};
   std::array<int, sim::kTeams> penalty_kicks{};  // by the kicking colour
   std::array<int, sim::kTeams> goal_kicks{};
   int free_balls = 0;
