@@ -129,6 +129,11 @@ std::vector<TimedCommand> readRefereeLog(const std::string& path) {
     c.command.foul = *foul;
     c.command.team = teamFrom(fields["team"], where);
     c.counts = fields["half"] != "NO_HALF";
+    for (sim::Half h :
+         {sim::Half::None, sim::Half::First, sim::Half::Second, sim::Half::OvertimeFirst,
+          sim::Half::OvertimeSecond, sim::Half::PenaltyShootouts}) {
+      if (sim::toString(h) == fields["half"]) c.command.half = h;
+    }
     if (!out.empty() && c.step_ms < out.back().step_ms) {
       throw std::invalid_argument(where + ": step goes back in time");
     }

@@ -30,6 +30,7 @@ GameStats gameStats(const GameLog& log, const sim::SimConfig& config) {
   const double touch = radius + sim::MatchStatisticsRecorder::kTouchGap;
   GameStats g;
   g.source = log.source;
+  sim::Half half_now = sim::Half::None;  // of the last command; None: not known yet
   for (std::size_t i = 0; i < log.states.size(); ++i) {
     const sim::WorldState& s = log.states[i];
     if (i > 0) recorder.add(s, log.playing[i]);  // state 0 is the start, before any tick
@@ -45,10 +46,13 @@ GameStats gameStats(const GameLog& log, const sim::SimConfig& config) {
         ++g.penalty_kicks[sim::index(*c->team)];
       } else if (c->foul == sim::Foul::GoalKick && c->team) {
         ++g.goal_kicks[sim::index(*c->team)];
-      } else if (c->foul == sim::Foul::Kickoff && c->team && log.playing[i]) {
-        // A kickoff called in play follows a goal: the team that conceded kicks off.
+      } else if (c->foul == sim::Foul::Kickoff && c->team && log.playing[i] &&
+                 (half_now == sim::Half::None || c->half == half_now)) {
+        // A kickoff called in play, in the same half, follows a goal: the team that conceded
+        // kicks off (the next half's kickoff may come straight from play too).
         ++g.goals[sim::index(sim::other(*c->team))];
       }
+      half_now = c->half;
     }
     if (!log.playing[i]) continue;
 

@@ -47,15 +47,30 @@ TEST_CASE("a recording's statistics are the match loop's own, restarts included"
   config.sim = sim::firasimProfile();
   config.seed = 5;
   config.record = true;
+  config.referee.half_duration = 75.0;  // s: the game goes through half time
   sim::Match match(config, makePolicy("bt"), makePolicy("fsm"));
-  const sim::MatchResult result = match.run(150.0);
+  const sim::MatchResult result = match.run(180.0);
   const std::filesystem::path path =
       std::filesystem::path(VSSS_BINARY_DIR) / "stats_scratch" / "bt_fsm.rec";
   std::filesystem::create_directories(path.parent_path());
   match.recording()->save(path.string());
 
   const GameStats g = gameStats(readGameLog(path.string()), config.sim);
-  CHECK(g.match == result.statistics);
+  // Exactly the match loop's numbers, but for the tick at half time: the recording holds the
+  // state after the referee changed ends, the loop's recorder saw it before.
+  const sim::MatchStatistics& m = result.statistics;
+  CHECK(g.match.ticks == m.ticks);
+  CHECK(g.match.play_ticks == m.play_ticks);
+  const double dt = config.sim.dt;
+  CHECK(g.match.ball_speed_sum == Approx(m.ball_speed_sum).margin(2.0));
+  CHECK(g.match.middle_third == Approx(m.middle_third).margin(dt + 1e-9));
+  for (int t = 0; t < sim::kTeams; ++t) {
+    CHECK(g.match.team[t].shots_on_target == m.team[t].shots_on_target);
+    CHECK(g.match.team[t].saves == m.team[t].saves);
+    CHECK(g.match.team[t].possession == Approx(m.team[t].possession).margin(dt + 1e-9));
+    CHECK(g.match.team[t].own_third == Approx(m.team[t].own_third).margin(dt + 1e-9));
+    CHECK(g.match.team[t].robot_speed_sum == Approx(m.team[t].robot_speed_sum).margin(2.0));
+  }
   int free_balls = 0, penalties = 0, goal_kicks = 0;
   for (const auto& c : result.commands) {
     free_balls += c.command.foul == sim::Foul::FreeBall;
