@@ -44,6 +44,9 @@ input_test("the fuzzer's hang (',' tab) is refused at once" 2 "fuzz_hang_comma_t
            scenario ${bad}/fuzz_hang_comma_tab.yaml)
 input_test("extra YAML documents are refused" 2 "a second YAML document"
            scenario ${bad}/two_documents.yaml)
+input_test("stats refuses a file that is not a game log" 2 "not a game log" stats game.txt)
+input_test("stats names the frames log's bad line" 2 "frames.csv:2: 6 columns"
+           stats tests/app/data/short_frames/frames.csv)
 input_test("sim --seconds 1e12 (days)" 2
            "--seconds '1e12' is outside the allowed range: must be in (0, 3600] s"
            sim --seconds 1e12)
@@ -93,4 +96,10 @@ foreach(trace IN LISTS firasim_traces)
   string(REGEX REPLACE "\\.csv$" "" name ${name})
   add_test(NAME "calibrate: ${name}" COMMAND vsss calibrate --physics firasim ${trace})
   set_tests_properties("calibrate: ${name}" PROPERTIES LABELS "calibrate")
+endforeach()
+# The contact traces that agree today (docs/SIM.md has all nine): a second robot, a ball along a wall.
+foreach(name push_contest_w50_w30 ball_along_wall_w30)
+  add_test(NAME "calibrate: contacts/${name}" COMMAND vsss calibrate --physics firasim
+           ${PROJECT_SOURCE_DIR}/tests/data/firasim/contacts/${name}.csv)
+  set_tests_properties("calibrate: contacts/${name}" PROPERTIES LABELS "calibrate")
 endforeach()
