@@ -35,12 +35,13 @@ vsss_app_room(vsss_app_scenario scenario
   PUBLIC_LIBS vsss_app_teams vsss_app_report
   PRIVATE_LIBS yaml-cpp)
 
-# Tournaments: planning, playing, their files, statistics and reports.
+# Tournaments: planning, playing, their files, statistics and reports; the statistics of one game
+# from any frames log (our recordings, FIRASim's frames.csv).
 vsss_app_room(vsss_app_tournament tournament
-  SOURCES stats.cpp tournament.cpp tournament_files.cpp tournament_report.cpp
-          tournament_summary.cpp
+  SOURCES game_log.cpp game_stats.cpp stats.cpp tournament.cpp tournament_files.cpp
+          tournament_report.cpp tournament_summary.cpp
   PUBLIC_LIBS vsss_app_teams vsss_app_report
-  PRIVATE_LIBS Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE_LIBS LibLZMA::LibLZMA Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 
 # Calibration against FIRASim traces and the fit.
 vsss_app_room(vsss_app_calibration calibration
@@ -64,6 +65,7 @@ add_library(vsss_commands STATIC
   cli/cmd_replay.cpp
   cli/cmd_scenario.cpp
   cli/cmd_sim.cpp
+  cli/cmd_stats.cpp
   cli/cmd_tournament.cpp
   cli/cmd_serve.cpp
   cli/cmd_play.cpp
