@@ -10,6 +10,7 @@
 
 #include "drive_model.h"
 #include "overlap.h"
+#include "vsss/sim/physics_profiles.h"
 #include "vsss/sim/state_limits.h"
 
 namespace vsss::sim {
@@ -350,10 +351,71 @@ struct World::Impl {
   }
 
   std::optional<std::string> check(const Placement& p) const;
+
+  // Before Box2D moves the bodies: every velocity finite and below the world's limits (Box2D's
+  // time-of-impact loop never ends on a NaN or 1e38 m/s).
+  void requireBoundedVelocities() const {
+    const auto bad = [](b2Vec2 v, double limit) {
+      const double speed = std::hypot(double{v.x}, double{v.y}) / kUnitsPerMetre;
+      return !(speed <= limit);  // also NaN
+    };
+    if (bad(ball->GetLinearVelocity(), StateLimits::kMaxBallSpeed)) {
+      impossible("the ball has a velocity beyond " + std::to_string(StateLimits::kMaxBallSpeed) +
+                     " m/s or not finite",
+                 "ball.");
+    }
+    for (int t = 0; t < kTeams; ++t) {
+      for (int i = 0; i < kRobotsPerTeam; ++i) {
+        const b2Body* r = robots[t][i];
+        if (bad(r->GetLinearVelocity(), StateLimits::kMaxRobotSpeed) ||
+            !(std::fabs(r->GetAngularVelocity()) <= StateLimits::kMaxAngularSpeed)) {
+          impossible(robotName(static_cast<Team>(t), i) +
+                         " has a velocity beyond the world's limits or not finite",
+                     "robot.");
+        }
+      }
+    }
+  }
+
+  // After a tick: every body finite, inside the field and within state_limits.h.
+  void requirePossibleState() const {
+    if (auto why = checkBallState(state.ball, field)) impossible(*why, "ball.");
+    for (Team t : {Team::Blue, Team::Yellow}) {
+      for (int i = 0; i < kRobotsPerTeam; ++i) {
+        RobotState r = state.robot(t, i);
+        r.wheel_left = r.wheel_right = 0.0;  // encoders read pushes too: only the body counts
+        if (auto why = checkRobotState(r, field, config, robotName(t, i)))
+          impossible(*why, "robot.");
+      }
+    }
+  }
+
+  [[noreturn]] void impossible(const std::string& why, std::string_view group) const {
+    throw ImpossibleStateError("impossible world state at tick " + std::to_string(state.tick) +
+                               " (" + describePhysics(config) + "): " + why + "; " +
+                               suspectFields(config, group));
+  }
 };
 
+namespace {
+
+const SimConfig& simulable(const SimConfig& c) {
+  for (const ConfigField& f : configFields()) {
+    if (!f.accepts(f.get(c))) {
+      throw std::invalid_argument("physics '" + c.profile + "': " + f.key + " = " +
+                                  std::to_string(f.get(c)) + " is out of range " + f.range() +
+                                  " (" + f.unit + ")");
+    }
+  }
+  if (auto why = checkConfig(c))
+    throw std::invalid_argument("physics '" + c.profile + "': " + *why);
+  return c;
+}
+
+}  // namespace
+
 World::World(const SimConfig& config, const FieldModel& field)
-    : impl_(std::make_unique<Impl>(config, field)) {}
+    : impl_(std::make_unique<Impl>(simulable(config), field)) {}
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
@@ -384,12 +446,14 @@ StepEvents World::step(const Commands& commands) {
     w.rollBall(h);
     // With every body asleep a Box2D step changes nothing (stoppages, idle teams): skip it.
     if (w.allAsleep()) continue;
+    w.requireBoundedVelocities();
     w.b2.Step(static_cast<float>(h), w.config.velocity_iterations, w.config.position_iterations);
     w.wallSpin();
   }
   ++w.state.tick;
   w.state.time = static_cast<double>(w.state.tick) * w.config.dt;
   w.readState();
+  w.requirePossibleState();
   return {w.detectGoal()};
 }
 

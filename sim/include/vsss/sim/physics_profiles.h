@@ -38,6 +38,22 @@ struct ConfigField {
 const std::vector<ConfigField>& configFields();
 const ConfigField* findConfigField(std::string_view key);
 
+// Limits that involve two fields (each field's own range is in configFields()): robots cannot
+// drive faster than kMaxDrivenSpeed or spin faster than kMaxDrivenTurn (half of the world's state
+// limits, state_limits.h, which leave the other half for a push), and one physics step is
+// between kMinPhysicsStep and kMaxPhysicsStep. Returns why `c` breaks one, or nullopt.
+inline constexpr double kMaxDrivenSpeed = 2.5;       // m/s; VSSS robots reach 1.2-2 m/s
+inline constexpr double kMaxDrivenTurn = 100.0;      // rad/s
+inline constexpr double kMinPhysicsStep = 1e-4;      // s (10 kHz)
+inline constexpr double kMaxPhysicsStep = 1.0 / 60;  // s (Box2D's manual: 60 Hz or faster)
+std::optional<std::string> checkConfig(const SimConfig& c);
+
+// For an impossible state of a body of `group` ("ball." or "robot."): the fields of `c` most
+// likely responsible, those of that body and the world's steps that differ from the named
+// profile `c` is closest to, as "likely cause: robot.motor_torque, dt (differing from profile
+// 'firasim')".
+std::string suspectFields(const SimConfig& c, std::string_view group);
+
 // FNV-1a over the exact bits of every field's value (not the profile name).
 std::uint64_t configHash(const SimConfig& c);
 // "firasim 1a2b3c4d5e6f7081": how recordings and reports name the physics.

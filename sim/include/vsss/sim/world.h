@@ -29,6 +29,14 @@ struct PlacementError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// The world reached a state it cannot be in (a non-finite number, a body outside the field or
+// faster than state_limits.h allows): the physics profile asks for what the models cannot
+// simulate. The message names the tick, the body and the profile fields most likely responsible.
+// A bad input (exit 2), never a hang: the check runs before every Box2D step and after each tick.
+struct ImpossibleStateError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 // What happened during one control tick.
 struct StepEvents {
   std::optional<Side> goal;  // the goal the whole ball entered this tick, if any
@@ -36,6 +44,8 @@ struct StepEvents {
 
 class World {
  public:
+  // Throws std::invalid_argument naming the field when `config` is outside configFields()'
+  // ranges or breaks checkConfig() (physics_profiles.h).
   explicit World(const SimConfig& config = {}, const FieldModel& field = {});
   ~World();
   World(World&&) noexcept;
@@ -48,7 +58,8 @@ class World {
   const FieldModel& field() const;
 
   // Advances exactly one control tick (config().dt) with `commands` held constant. Commands of
-  // disabled robots are ignored; wheel speeds beyond the motor limit are clamped.
+  // disabled robots are ignored; wheel speeds beyond the motor limit are clamped. Throws
+  // ImpossibleStateError for a state no world can be in.
   StepEvents step(const Commands& commands);
 
   // Why `p` cannot be applied to the current state (a body outside the field or two bodies
