@@ -13,6 +13,7 @@
 
 #include "vsss/app/input.h"
 #include "vsss/sim/physics_profiles.h"
+#include "vsss/sim/world.h"
 
 namespace vsss::app {
 namespace {
@@ -119,6 +120,8 @@ sim::SimConfig parsePhysics(const std::string& yaml_text, const std::string& fil
     c.profile = std::filesystem::path(file).filename().string();
   }
   r.fields(root, "", c);
+  // Limits between fields: each is in range, but together robots would outrun the recordings.
+  if (auto why = sim::checkConfig(c)) r.fail(root, *why);
   return c;
 }
 
@@ -133,6 +136,29 @@ sim::SimConfig loadPhysics(const std::string& spec, const std::string& dir) {
   std::filesystem::path path(spec);
   if (!dir.empty() && path.is_relative()) path = std::filesystem::path(dir) / path;
   return parsePhysics(readInputFile(path.string(), kMaxPhysicsBytes), path.string());
+}
+
+LoadedPhysics loadPhysicsOnce(const std::string& spec) {
+  LoadedPhysics p;
+  p.config = loadPhysics(spec);
+  p.id = sim::describePhysics(p.config);
+  return p;
+}
+
+sim::WorldState smokeRunPhysics(const sim::SimConfig& c) {
+  sim::World world(c);
+  world.place(sim::kickoffLineup(world.field()));
+  sim::Placement strike;
+  strike.ball = sim::BallState{{0.0, 0.0}, {-3.0, 0.5}};  // m, m/s: at the blue robots
+  world.place(strike);
+  sim::Commands full{};
+  const double w = c.robot.max_wheel_speed;  // rad/s
+  for (auto& team : full) {
+    for (int i = 0; i < sim::kRobotsPerTeam; ++i) team[i] = {w, i == 1 ? -w : w};  // 1 spins
+  }
+  const long ticks = std::lround(3.0 / c.dt);  // 3 s: into the walls, each other and the ball
+  for (long k = 0; k < ticks; ++k) world.step(full);
+  return world.state();
 }
 
 std::string physicsOverlay(const sim::SimConfig& c, const sim::SimConfig& base) {
