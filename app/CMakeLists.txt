@@ -21,6 +21,7 @@ vsss_library(vsss_app
     src/text_file.cpp
     src/tournament.cpp
     src/tournament_files.cpp
+    src/tournament_log.cpp
     src/tournament_report.cpp
     src/tournament_summary.cpp
   PUBLIC_LIBS vsss_sim vsss_strategy vsss_render cxxopts::cxxopts
@@ -52,6 +53,14 @@ vsss_target_defaults(vsss)
 if(VSSS_FUZZ)
   # The scenario parser and the tournament-directory reader under libFuzzer (docs/INPUT.md).
   target_compile_options(vsss_app PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  # Physics profiles, read and then simulated a few seconds: the profile reader and the world
+  # alone (no strategy, no reports), so the target builds from vsss_sim and two files.
+  add_executable(fuzz_physics fuzz/fuzz_physics.cpp src/physics_file.cpp src/input.cpp)
+  target_include_directories(fuzz_physics PRIVATE include)
+  target_link_libraries(fuzz_physics PRIVATE vsss_sim yaml-cpp cxxopts::cxxopts)
+  target_compile_options(fuzz_physics PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_physics PRIVATE -fsanitize=fuzzer,address,undefined)
+  vsss_target_defaults(fuzz_physics)
   foreach(target fuzz_scenario_yaml fuzz_manifest)
     add_executable(${target} fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE vsss_app)

@@ -35,6 +35,7 @@ int runMerge(int argc, char** argv) {
       shards.push_back(readTournament(dir));
     }
     const TournamentDir merged = mergeShards(shards);
+    const OutputLock lock(out, "--out");  // a second merge or tournament into --out waits
     OutputDir dir(out, "--out", kTournamentFiles, args.count("force") > 0);
     writeTournament(dir.staging().string(), merged.settings, merged.shard, merged.games,
                     std::nullopt);

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <ctime>
 
 #include <algorithm>
 #include <charconv>
@@ -42,43 +43,56 @@ std::string duration(double seconds) {
   return text;
 }
 
-// Games done, ETA and the running score. On a terminal one line is redrawn after every game;
-// elsewhere (CI, pipes) a line is printed every tenth of the games.
+// Games done, ETA and the running score, counting the games a resumed run already has. On a
+// terminal one line is redrawn after every game; elsewhere (CI, pipes) a line is printed every
+// tenth of the games. Rates and the ETA come from this run's games only.
 class Progress {
  public:
-  Progress(const TournamentSettings& s, std::size_t total)
-      : s_(s), total_(total), tty_(isatty(STDERR_FILENO) != 0), start_(Clock::now()) {}
+  Progress(const TournamentSettings& s, const std::vector<GameRecord>& resumed)
+      : s_(s),
+        total_(resumed.size()),
+        tty_(isatty(STDERR_FILENO) != 0),
+        start_(Clock::now()),
+        before_(resumed.size()) {
+    for (const auto& g : resumed) count(g);
+  }
 
-  // More games to come (a pilot's rest).
+  // More games to come (a pilot's rest, or the games a resumed run still has to play).
   void expect(std::size_t more) { total_ += more; }
 
   void operator()(const GameRecord& g) {
-    ++done_;
-    const int d = g.difference();
-    wins_ += d > 0;
-    ties_ += d == 0;
-    losses_ += d < 0;
-    const std::size_t every = std::max<std::size_t>(1, total_ / 10);
+    count(g);
+    const std::size_t every = std::max<std::size_t>(1, (total_ - before_) / 10);
     if (tty_) {
       std::fprintf(stderr, "\r%s", line(true).c_str());
       if (done_ == total_) std::fprintf(stderr, "\n");
-    } else if (done_ % every == 0 || done_ == total_) {
+    } else if ((done_ - before_) % every == 0 || done_ == total_) {
       std::fprintf(stderr, "vsss tournament: %s\n", line(false).c_str());
     }
     std::fflush(stderr);
   }
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  std::size_t playedNow() const { return done_ - before_; }  // games this run played
 
  private:
+  void count(const GameRecord& g) {
+    ++done_;
+    const int d = g.difference();
+    wins_ += d > 0;
+    ties_ += d == 0;
+    losses_ += d < 0;
+  }
+
   std::string line(bool bar) const {
     const double t = elapsed();
+    const std::size_t now = done_ - before_;
     const double eta =
-        done_ ? t / static_cast<double>(done_) * static_cast<double>(total_ - done_) : 0.0;
+        now ? t / static_cast<double>(now) * static_cast<double>(total_ - done_) : 0.0;
     std::string out;
     if (bar) {
       constexpr std::size_t kWidth = 24;
-      const std::size_t filled = kWidth * done_ / total_;
+      const std::size_t filled = total_ ? kWidth * done_ / total_ : kWidth;
       out = "[" + std::string(filled, '#') + std::string(kWidth - filled, '.') + "] ";
     }
     char text[200];
@@ -92,21 +106,42 @@ class Progress {
   std::size_t total_;
   bool tty_;
   Clock::time_point start_;
+  std::size_t before_;  // games resumed, not played by this run
   std::size_t done_ = 0;
   int wins_ = 0, ties_ = 0, losses_ = 0;
 };
 
-// SIGINT/SIGTERM: no new game starts; the games in hand finish and are saved. A second signal
-// has the default effect (the handler resets itself), and the directory keeps its old files.
+// SIGINT/SIGTERM: no new game starts; the games in hand finish and are saved. Another signal
+// within kRepeatSeconds of the first is its copy (`timeout` signals the child and then its
+// process group) and is ignored; a later one aborts at once with exit 130: the games already
+// appended to games.jsonl stay, and a rerun resumes after them.
 std::atomic<bool> g_interrupted{false};
+std::atomic<long long> g_first_signal_ns{0};            // CLOCK_MONOTONIC of the first signal
 static_assert(std::atomic<bool>::is_always_lock_free);  // safe to store from a signal handler
+static_assert(std::atomic<long long>::is_always_lock_free);
+constexpr long long kRepeatSeconds = 1;
+
+long long monotonicNs() {  // async-signal-safe (clock_gettime is)
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return static_cast<long long>(t.tv_sec) * 1000000000LL + t.tv_nsec;
+}
 
 extern "C" void onInterrupt(int) {
-  g_interrupted.store(true);
-  constexpr char kNote[] =
-      "\nvsss tournament: interrupted: finishing the games in hand, then saving them "
-      "(again to abort)\n";
-  [[maybe_unused]] const auto n = write(STDERR_FILENO, kNote, sizeof kNote - 1);
+  const long long now = monotonicNs();
+  if (!g_interrupted.exchange(true)) {
+    g_first_signal_ns.store(now);
+    constexpr char kNote[] =
+        "\nvsss tournament: interrupted: finishing the games in hand, then saving them "
+        "(again to abort)\n";
+    [[maybe_unused]] const auto n = write(STDERR_FILENO, kNote, sizeof kNote - 1);
+    return;
+  }
+  if (now - g_first_signal_ns.load() < kRepeatSeconds * 1000000000LL) return;  // a copy
+  constexpr char kAbort[] =
+      "\nvsss tournament: aborted: the finished games are in games.jsonl; rerun to resume\n";
+  [[maybe_unused]] const auto n = write(STDERR_FILENO, kAbort, sizeof kAbort - 1);
+  _exit(kExitInterrupted);
 }
 
 class InterruptGuard {
@@ -115,7 +150,6 @@ class InterruptGuard {
     g_interrupted.store(false);
     struct sigaction a {};
     a.sa_handler = onInterrupt;
-    a.sa_flags = SA_RESETHAND;
     sigemptyset(&a.sa_mask);
     sigaction(SIGINT, &a, &old_int_);
     sigaction(SIGTERM, &a, &old_term_);
@@ -132,18 +166,49 @@ class InterruptGuard {
   struct sigaction old_term_ {};
 };
 
-// The games already in `dir` from an interrupted run of the same tournament and shard (a rerun
-// resumes it), or none. Another run's files are refused unless --force removes them.
+// Two settings of one tournament, apart from how many games it has (each game depends only on
+// the seed and its index, so a run of more games extends one of fewer).
+bool sameTournament(TournamentSettings a, TournamentSettings b) {
+  a.games = b.games = 0;
+  return a == b;
+}
+
+// The games already in `dir` from an earlier run of the same tournament and shard with at most
+// as many games (a rerun resumes an interrupted run, or extends a finished one), or none.
+// Another run's files are refused unless --force removes them; a run of this tournament played
+// with another tree or physics is refused naming both hashes; a damaged one names the file:line
+// and --force resumes from the games before it.
 std::vector<GameRecord> resumable(const std::string& dir, const TournamentSettings& s,
                                   const Shard& shard, bool force) {
   if (ownFilesIn(dir, kTournamentFiles).empty()) return {};
+  TournamentDir there;
+  std::string unreadable;
   try {
-    TournamentDir there = readTournament(dir, true);
-    if (there.settings == s && there.shard == shard) return std::move(there.games);
-  } catch (const std::invalid_argument&) {
-    // Not a readable run of this tournament: another run's files.
+    there = readTournament(dir, true);
+  } catch (const std::invalid_argument& e) {
+    unreadable = e.what();  // not a readable run: another run's files
   }
-  refuseOtherRun(dir, "--out", kTournamentFiles, force);
+  std::string why = "it cannot be resumed: " + unreadable;
+  if (unreadable.empty() && there.shard == shard && sameTournament(there.settings, s)) {
+    if (there.settings.games <= s.games && (there.damage.empty() || force)) {
+      return std::move(there.games);  // resume, extend, or (--force) resume a damaged run
+    }
+    if (there.settings.games <= s.games) {
+      throw UsageError("--out " + dir +
+                       " holds a damaged interrupted run of this tournament: " + there.damage +
+                       "; give --force to resume from the " + std::to_string(there.games.size()) +
+                       " games before it (that line and any after it are played again)");
+    }
+    why = "that run has " + std::to_string(there.settings.games) + " games, and --games " +
+          std::to_string(s.games) + " cannot shrink it";
+  } else if (unreadable.empty()) {
+    TournamentSettings a = there.settings, b = s;
+    a.games = b.games = 0;
+    why = there.shard == shard ? "that run differs: " + settingsDifference(a, b)
+                               : "that run is shard " + std::to_string(there.shard.index) + "/" +
+                                     std::to_string(there.shard.count);
+  }
+  refuseOtherRun(dir, "--out", kTournamentFiles, force, why);
   return {};
 }
 
@@ -195,22 +260,32 @@ struct Played {
   TournamentSettings settings;
   std::vector<GameRecord> games;
   double wall = 0.0;
-  std::size_t planned = 0;   // games of this shard the pairing was to play
-  bool interrupted = false;  // SIGINT/SIGTERM: `games` is the finished prefix
+  std::size_t planned = 0;     // games of this shard the pairing was to play
+  bool interrupted = false;    // SIGINT/SIGTERM: `games` is the finished prefix
+  std::size_t played_now = 0;  // games this run played (the rest were resumed)
 };
 
 // Plays one pairing after the `resumed` games of an interrupted run (a prefix of its games);
 // with --games auto, the pilot first and then the rest. Stops starting games once interrupted.
 Played playPairing(TournamentSettings s, const GameCount& count, const Shard& shard, int jobs,
-                   std::vector<GameRecord> resumed) {
+                   std::vector<GameRecord> resumed, const std::string& dir) {
   Played out;
   out.games = std::move(resumed);
-  Progress progress(s, 0);
+  Progress progress(s, out.games);
+  bool logging = false;  // fixed game counts: games.jsonl grows game by game
+  std::optional<GameLog> log;
   auto play = [&](const std::vector<int>& indices) {
     if (out.interrupted) return;
     progress.expect(indices.size());
+    if (logging) log.emplace(dir, indices);
     auto games = playGames(
-        s, indices, jobs, [&](const GameRecord& g) { progress(g); }, &g_interrupted);
+        s, indices, jobs,
+        [&](const GameRecord& g) {
+          progress(g);
+          if (log) log->add(g);
+        },
+        &g_interrupted);
+    log.reset();  // closed (and synced) before the final files replace it
     out.interrupted = games.size() < indices.size();
     out.games.insert(out.games.end(), games.begin(), games.end());
   };
@@ -229,6 +304,11 @@ Played playPairing(TournamentSettings s, const GameCount& count, const Shard& sh
         std::vector<double> d;
         for (const auto& g : out.games) d.push_back(g.difference());
         sd = sampleSd(d);
+        if (!(sd > 0.0)) {
+          throw UsageError("--games auto: the " + std::to_string(count.pilot) +
+                           " pilot games all ended with the same goal difference (sd 0), so "
+                           "no game count follows from them; give --sd, or a larger --pilot");
+        }
         const int n = std::max(count.pilot, plannedGames(count, sd));
         std::vector<int> rest;
         for (int i = count.pilot; i < n; ++i) rest.push_back(i);
@@ -256,10 +336,16 @@ Played playPairing(TournamentSettings s, const GameCount& count, const Shard& sh
                 << s.games << " games is empty\n";
     }
     const auto done = static_cast<std::ptrdiff_t>(std::min(out.games.size(), all.size()));
+    // Before the first game: the manifest and the games so far, then each game as it finishes.
+    OutputDir start(dir, "--out", {}, false);
+    writeTournamentGames(start.staging().string(), s, shard, out.games);
+    start.commit();
+    logging = true;
     play(std::vector<int>(all.begin() + done, all.end()));
   }
   out.settings = s;
   out.wall = progress.elapsed();
+  out.played_now = progress.playedNow();
   return out;
 }
 
@@ -351,6 +437,7 @@ int runTournament(int argc, char** argv) {
     }
     const std::string out = args["out"].as<std::string>();
     const bool force = args.count("force") > 0;
+    const OutputLock lock(out, "--out");  // a second run into --out is refused until this ends
     const bool several = pairings.size() > 1;
     // Before any game: each pairing's directory is writable, and holds either nothing of ours or
     // an interrupted run of the same pairing (resumed; --games auto plans anew and never resumes).
@@ -382,7 +469,7 @@ int runTournament(int argc, char** argv) {
         std::cerr << "vsss tournament: resuming " << path << ": " << resumed[k].size() << " of "
                   << shardGames(pairings[k].games, shard).size() << " games already played\n";
       }
-      const Played p = playPairing(pairings[k], count, shard, jobs, std::move(resumed[k]));
+      const Played p = playPairing(pairings[k], count, shard, jobs, std::move(resumed[k]), path);
       OutputDir dir(path, "--out", {}, false);
       writeTournament(dir.staging().string(), p.settings, shard, p.games, RunInfo{jobs, p.wall});
       dir.commit();
@@ -392,14 +479,28 @@ int runTournament(int argc, char** argv) {
                   << "; run the same command again to play the rest (it resumes)\n";
         return kExitInterrupted;
       }
-      double simulated = 0.0;  // s
-      for (const auto& g : p.games) simulated += g.time;
       const TournamentSummary summary = summarize(p.games);
       std::cout << summaryLine(p.settings, summary) << "\n";
-      std::printf("%.1f s wall on %d job(s): %.1f games/min, %.0f simulated s per wall s -> %s\n",
-                  p.wall, jobs, p.wall > 0 ? 60.0 * p.games.size() / p.wall : 0.0,
-                  p.wall > 0 ? simulated / p.wall : 0.0,
-                  (std::filesystem::path(path) / "report.md").string().c_str());
+      const std::string report = (std::filesystem::path(path) / "report.md").string();
+      if (p.played_now == 0) {
+        std::printf("nothing to play: all %zu games were already in %s -> %s\n", p.games.size(),
+                    path.c_str(), report.c_str());
+      } else {
+        // Rates of this run's games only: resumed games cost it no time.
+        double simulated = 0.0;  // s
+        for (std::size_t g = p.games.size() - p.played_now; g < p.games.size(); ++g) {
+          simulated += p.games[g].time;
+        }
+        std::printf(
+            "%.1f s wall on %d job(s): %zu games played%s, %.1f games/min, %.0f simulated s per "
+            "wall s -> %s\n",
+            p.wall, jobs, p.played_now,
+            p.played_now < p.games.size()
+                ? (" (" + std::to_string(p.games.size() - p.played_now) + " resumed)").c_str()
+                : "",
+            p.wall > 0 ? 60.0 * static_cast<double>(p.played_now) / p.wall : 0.0,
+            p.wall > 0 ? simulated / p.wall : 0.0, report.c_str());
+      }
       std::vector<std::uint64_t> hashes;
       for (const auto& g : p.games) hashes.push_back(g.final_hash);
       results.push_back({dirs[k], p.settings, summary, hashes});

@@ -1,9 +1,14 @@
 // Outputs that never lose work: temporary names, renames, refusing another run's files.
 #include "vsss/app/output_dir.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include "vsss/app/cli.h"
@@ -64,7 +69,7 @@ void OutputFile::commit() {
   std::error_code ec;
   fs::rename(temporary_, path_, ec);
   if (ec)
-    throw std::runtime_error("cannot rename " + temporary_ + " to " + path_ + ": " + ec.message());
+    throw EnvironmentError("cannot rename " + temporary_ + " to " + path_ + ": " + ec.message());
   committed_ = true;
 }
 
@@ -82,7 +87,8 @@ std::vector<std::string> ownFilesIn(const fs::path& dir, const OwnFiles& own) {
   return found;
 }
 
-void refuseOtherRun(const fs::path& dir, const std::string& flag, const OwnFiles& own, bool force) {
+void refuseOtherRun(const fs::path& dir, const std::string& flag, const OwnFiles& own, bool force,
+                    const std::string& why) {
   const std::vector<std::string> found = ownFilesIn(dir, own);
   if (found.empty()) return;
   if (!force) {
@@ -90,7 +96,8 @@ void refuseOtherRun(const fs::path& dir, const std::string& flag, const OwnFiles
     for (std::size_t i = 0; i < found.size() && i < 3; ++i) list += (i ? ", " : "") + found[i];
     if (found.size() > 3) list += " and " + std::to_string(found.size() - 3) + " more";
     throw UsageError(flag + " " + dir.string() + " already holds another run's files (" + list +
-                     "); choose another directory, or give --force to replace them");
+                     ")" + (why.empty() ? "" : "; " + why) +
+                     "; choose another directory, or give --force to replace them");
   }
   for (const auto& name : found) {
     std::error_code ec;
@@ -129,12 +136,57 @@ void OutputDir::commit() {
     if (fs::is_directory(target, ec)) fs::remove_all(target, ec);
     fs::rename(e.path(), target, ec);
     if (ec) {
-      throw std::runtime_error("cannot move " + e.path().string() + " to " + target.string() +
-                               ": " + ec.message());
+      throw EnvironmentError("cannot move " + e.path().string() + " to " + target.string() + ": " +
+                             ec.message());
     }
   }
   fs::remove_all(staging_);
   committed_ = true;
+}
+
+OutputLock::OutputLock(const fs::path& dir, const std::string& flag) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  path_ = dir / kLockName;
+  // Lock, then check that the name still leads to the locked file (a run that just finished
+  // removes it): otherwise another run may hold a newer one, so try again.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      throw EnvironmentError(flag + " " + dir.string() + ": cannot create " + path_.string() +
+                             ": " + std::strerror(errno));
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      char pid[32] = {};
+      [[maybe_unused]] const auto n = ::pread(fd_, pid, sizeof pid - 1, 0);
+      ::close(fd_);
+      fd_ = -1;
+      std::string other(pid);
+      while (!other.empty() && (other.back() == '\n' || other.back() == ' ')) other.pop_back();
+      throw UsageError(flag + " " + dir.string() + " is being written by another vsss run (pid " +
+                       (other.empty() ? "unknown" : other) +
+                       "); wait for it, or choose another directory");
+    }
+    struct stat named {
+    }, held{};
+    if (::stat(path_.c_str(), &named) == 0 && ::fstat(fd_, &held) == 0 &&
+        named.st_ino == held.st_ino && named.st_dev == held.st_dev) {
+      const std::string pid = pidSuffix() + "\n";
+      if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+        // The lock holds without the pid; a refused run then says "pid unknown".
+      }
+      return;
+    }
+    ::close(fd_);
+    fd_ = -1;
+  }
+  throw EnvironmentError(flag + " " + dir.string() + ": cannot lock " + path_.string());
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ < 0) return;
+  ::unlink(path_.c_str());  // while still locked: a waiting run sees the name gone and retries
+  ::close(fd_);
 }
 
 std::string reportFolderName(const std::string& file, const std::string& scenario_name,

@@ -3,12 +3,12 @@
 #include <charconv>
 #include <cinttypes>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <map>
+#include <memory>
 #include <mutex>
 
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
 #include "vsss/sim/builtin_policies.h"
 #include "vsss/sim/hash.h"
 #include "vsss/strategy/coached_team.h"
@@ -27,6 +27,9 @@ struct Registry {
   std::mutex mutex;  // registration only; games read after registration is over
   std::map<std::string, Registered> policies;
   std::vector<strategy::BtCoach::ExtraNodes> bt_nodes;
+  // bt:PATH trees by path as describePolicy read them: every game plays those bytes, so editing
+  // or deleting the file during a run changes nothing.
+  std::map<std::string, std::shared_ptr<const std::string>> trees;
 };
 
 Registry& registry() {
@@ -100,21 +103,48 @@ strategy::FsmOptions fsmOptions(const std::string& spec, const std::string& vari
   return o;
 }
 
-std::unique_ptr<strategy::BtCoach> makeBtCoach(const std::string& tree_file) {
+// Reads a bt:PATH tree through the bounded reader (a FIFO, device, directory or a file over
+// 4 MiB is refused, exit 2) and keeps it for every later game.
+std::shared_ptr<const std::string> readTree(const std::string& spec, const std::string& path) {
+  if (path.empty())
+    throw UsageError("policy '" + spec + "': bt: needs a tree file after the colon");
+  std::string text;
+  try {
+    text = readInputFile(path, kMaxTreeBytes);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("policy '" + spec + "': the tree file " + e.what());
+  }
+  auto kept = std::make_shared<const std::string>(std::move(text));
+  Registry& r = registry();
+  const std::lock_guard lock(r.mutex);
+  r.trees[path] = kept;
+  return kept;
+}
+
+// The tree describePolicy read for `path`, or a fresh read when none is kept.
+std::shared_ptr<const std::string> keptTree(const std::string& spec, const std::string& path) {
+  {
+    Registry& r = registry();
+    const std::lock_guard lock(r.mutex);
+    if (const auto it = r.trees.find(path); it != r.trees.end()) return it->second;
+  }
+  return readTree(spec, path);
+}
+
+std::unique_ptr<strategy::BtCoach> makeBtCoach(const std::string& spec,
+                                               const std::string& tree_file) {
   std::vector<strategy::BtCoach::ExtraNodes> extras = registry().bt_nodes;
   auto all = [extras](bt::Factory& f, strategy::BtCoach& c) {
     for (const auto& add : extras) add(f, c);
   };
-  return std::make_unique<strategy::BtCoach>(strategy::PredicateParams{}, tree_file,
-                                             strategy::BtCoach::ExtraNodes(all));
-}
-
-std::string readTree(const std::string& spec, const std::string& path) {
-  if (path.empty())
-    throw UsageError("policy '" + spec + "': bt: needs a tree file after the colon");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError("policy '" + spec + "': cannot read the tree file " + path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  if (tree_file.empty()) {
+    return std::make_unique<strategy::BtCoach>(strategy::PredicateParams{}, "",
+                                               strategy::BtCoach::ExtraNodes(all));
+  }
+  return std::make_unique<strategy::BtCoach>(
+      strategy::PredicateParams{},
+      strategy::BtCoach::TreeText{*keptTree(spec, tree_file), tree_file},
+      strategy::BtCoach::ExtraNodes(all));
 }
 
 }  // namespace
@@ -134,8 +164,8 @@ bool isCoachedPolicy(const std::string& name) {
 std::unique_ptr<sim::TeamPolicy> makePolicy(const std::string& spec) {
   const Parsed p = parse(spec);
   if (p.name == "bt") {
-    if (p.has_variant) readTree(spec, p.variant);  // a clear error before the loader's
-    return std::make_unique<strategy::CoachedTeam>(makeBtCoach(p.variant));
+    if (p.has_variant && p.variant.empty()) readTree(spec, p.variant);  // names the spec
+    return std::make_unique<strategy::CoachedTeam>(makeBtCoach(spec, p.variant));
   }
   if (p.name == "fsm") {
     const strategy::FsmOptions o =
@@ -158,8 +188,10 @@ std::unique_ptr<sim::TeamPolicy> makePolicy(const std::string& spec) {
 }
 
 PolicyInfo describePolicy(const std::string& spec) {
-  makePolicy(spec);  // every check a game would make, up front
   const Parsed p = parse(spec);
+  // A tree is read here, once: makePolicy and every game use these bytes.
+  const auto tree = p.name == "bt" && p.has_variant ? readTree(spec, p.variant) : nullptr;
+  makePolicy(spec);  // every check a game would make, up front
   PolicyInfo info;
   info.spec = spec;
   info.name = p.name;
@@ -168,7 +200,7 @@ PolicyInfo describePolicy(const std::string& spec) {
   if (p.name == "bt") {
     if (p.has_variant) {
       info.tree = p.variant;
-      info.tree_hash = hashText(readTree(spec, p.variant));
+      info.tree_hash = hashText(*tree);
     } else {
       info.tree = "strategy/trees/coach.xml";
       info.tree_hash = hashText(strategy::BtCoach::builtinTreeXml());
@@ -217,6 +249,7 @@ void clearPolicyRegistrations() {
   const std::lock_guard lock(r.mutex);
   r.policies.clear();
   r.bt_nodes.clear();
+  r.trees.clear();
 }
 
 }  // namespace vsss::app

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vsss/app/cli.h"
+#include "vsss/app/input.h"
 #include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/sim/physics_profiles.h"
@@ -133,7 +134,8 @@ void validate(TournamentSettings& s) {
   if (!(s.duration > 0.0)) throw UsageError("--duration must be > 0");
   if (!(s.vision_noise >= 0.0)) throw UsageError("--vision-noise must be >= 0");
   if (!(s.heading_noise >= 0.0)) throw UsageError("--heading-noise must be >= 0");
-  loadPhysics(s.physics);  // throws PhysicsError naming the profile or file:line
+  s.loaded_physics = loadPhysicsOnce(s.physics);  // PhysicsError: the profile or file:line
+  if (!sim::namedProfile(s.physics)) smokeRunPhysics(s.loaded_physics.config);
 }
 
 Shard parseShard(const std::string& text) {
@@ -142,17 +144,18 @@ Shard parseShard(const std::string& text) {
     int v = -1;
     const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
     if (part.empty() || ec != std::errc() || end != part.data() + part.size()) {
-      throw UsageError("--shard must be K/N with 0 <= K < N, got '" + text + "'");
+      throw UsageError("--shard must be K/N with 0 <= K < N <= 100000, got '" + text + "'");
     }
     return v;
   };
   if (slash == std::string::npos) {
-    throw UsageError("--shard must be K/N with 0 <= K < N, got '" + text + "'");
+    throw UsageError("--shard must be K/N with 0 <= K < N <= 100000, got '" + text + "'");
   }
   const std::string_view all(text);
   const Shard shard{number(all.substr(0, slash)), number(all.substr(slash + 1))};
-  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
-    throw UsageError("--shard must be K/N with 0 <= K < N, got '" + text + "'");
+  if (shard.count < 1 || shard.count > limits::kMaxGames || shard.index < 0 ||
+      shard.index >= shard.count) {
+    throw UsageError("--shard must be K/N with 0 <= K < N <= 100000, got '" + text + "'");
   }
   return shard;
 }
@@ -189,7 +192,7 @@ sim::MatchConfig matchConfig(const TournamentSettings& s, const GamePlan& plan) 
   c.referee.half_duration = s.duration / 2.0;
   c.vision.position_sd = s.vision_noise;
   c.vision.heading_sd = s.heading_noise;
-  c.sim = loadPhysics(s.physics);
+  c.sim = s.loaded_physics.id.empty() ? loadPhysics(s.physics) : s.loaded_physics.config;
   return c;
 }
 

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vsss/app/cli.h"
 #include "vsss/app/input.h"
 #include "vsss/app/policies.h"
 #include "vsss/app/text_file.h"
@@ -54,7 +55,8 @@ Json settingsJson(const TournamentSettings& s) {
           {"heading_noise", s.heading_noise},
           {"first_policy", infoJson(s.first_info)},
           {"second_policy", infoJson(s.second_info)},
-          {"physics", s.physics}};
+          {"physics", s.physics},
+          {"physics_id", s.loaded_physics.id}};
 }
 
 // Strict fields: nlohmann's get<int>() narrows 4294967300 to 4 and 4.7 to 4; these do not.
@@ -109,6 +111,7 @@ TournamentSettings settingsFrom(const Json& j) {
   if (j.contains("first_policy")) s.first_info = infoFrom(j.at("first_policy"));
   if (j.contains("second_policy")) s.second_info = infoFrom(j.at("second_policy"));
   s.physics = j.value("physics", std::string("firasim"));
+  s.loaded_physics.id = j.value("physics_id", std::string());
   return s;
 }
 
@@ -132,22 +135,62 @@ std::string shardText(const Shard& s) {
 
 }  // namespace
 
-void writeTournament(const std::string& dir, const TournamentSettings& s, const Shard& shard,
-                     const std::vector<GameRecord>& games, const std::optional<RunInfo>& run) {
+void writeTournamentGames(const std::string& dir, const TournamentSettings& s, const Shard& shard,
+                          const std::vector<GameRecord>& games) {
   const std::filesystem::path out(dir);
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
-  if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
+  if (ec) throw EnvironmentError("cannot create " + dir + ": " + ec.message());
   const Json manifest = {{"format", kManifestFormat},
                          {"settings", settingsJson(s)},
                          {"shard", {{"index", shard.index}, {"count", shard.count}}},
                          {"games_here", games.size()}};
-  writeTextFile(out / "tournament.json", manifest.dump(2) + "\n");
   std::string lines;
   for (const auto& g : games) lines += gameToJson(g) + "\n";
   writeTextFile(out / "games.jsonl", lines);
+  writeTextFile(out / "tournament.json", manifest.dump(2) + "\n");
+}
+
+void writeTournament(const std::string& dir, const TournamentSettings& s, const Shard& shard,
+                     const std::vector<GameRecord>& games, const std::optional<RunInfo>& run) {
+  writeTournamentGames(dir, s, shard, games);
   writeTournamentReport(dir, s, shard, games, run);
 }
+
+namespace {
+
+// One line of games.jsonl that must be the next game of `t`'s shard, planned from its settings
+// and played with its trees and physics.
+GameRecord checkedGame(const std::string& line, const TournamentDir& t,
+                       const std::vector<int>& expected) {
+  GameRecord g = gameFromJson(line);
+  const std::size_t k = t.games.size();
+  const std::string game = "game " + std::to_string(g.plan.index);
+  if (k >= expected.size() || g.plan.index != expected[k]) {
+    throw std::invalid_argument(game + " does not belong here (shard " + shardText(t.shard) + ")");
+  }
+  if (!(g.plan == planGame(t.settings, g.plan.index))) {
+    throw std::invalid_argument(game + " was not planned from this manifest's settings");
+  }
+  const bool first_blue = g.plan.first_colour == sim::Team::Blue;
+  for (int c = 0; c < sim::kTeams; ++c) {
+    const PolicyInfo& info =
+        (c == 0) == first_blue ? t.settings.first_info : t.settings.second_info;
+    if (g.tree_hash[c] != info.tree_hash) {
+      throw std::invalid_argument(game + " was played with tree hash " + g.tree_hash[c] +
+                                  ", not the manifest's " + info.tree + " (hash " + info.tree_hash +
+                                  ")");
+    }
+  }
+  const std::string& physics = t.settings.loaded_physics.id;
+  if (!physics.empty() && g.physics != physics) {
+    throw std::invalid_argument(game + " was played with physics " + g.physics +
+                                ", not the manifest's " + physics);
+  }
+  return g;
+}
+
+}  // namespace
 
 TournamentDir readTournament(const std::string& dir, bool allow_partial) {
   const std::filesystem::path in(dir);
@@ -190,38 +233,28 @@ TournamentDir readTournament(const std::string& dir, bool allow_partial) {
                                 " games of shard " + shardText(t.shard));
   }
   const std::string games_path = (in / "games.jsonl").string();
-  std::istringstream file(readInputFile(games_path, kMaxGamesBytes));
+  const std::string text = readInputFile(games_path, kMaxGamesBytes);
+  std::istringstream file(text);
   std::string line;
   for (int number = 1; std::getline(file, line); ++number) {
     const std::string where = games_path + ":" + std::to_string(number);
-    GameRecord g;
+    // A last line without its newline is a write that a kill cut short: not a game yet.
+    if (allow_partial && file.eof() && !text.ends_with('\n')) break;
     try {
-      g = gameFromJson(line);
+      t.games.push_back(checkedGame(line, t, expected));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where + ": " + e.what());
+      if (!allow_partial) throw std::invalid_argument(where + ": " + e.what());
+      t.damage = where + ": " + e.what();  // the games before it are the valid prefix
+      break;
     }
-    const std::size_t k = t.games.size();
-    if (k >= expected.size() || g.plan.index != expected[k]) {
-      throw std::invalid_argument(where + ": game " + std::to_string(g.plan.index) +
-                                  " does not belong here (shard " + shardText(t.shard) + ")");
-    }
-    if (!(g.plan == planGame(t.settings, g.plan.index))) {
-      throw std::invalid_argument(where + ": game " + std::to_string(g.plan.index) +
-                                  " was not planned from this manifest's settings");
-    }
-    const bool first_blue = g.plan.first_colour == sim::Team::Blue;
-    for (int c = 0; c < sim::kTeams; ++c) {
-      const PolicyInfo& info =
-          (c == 0) == first_blue ? t.settings.first_info : t.settings.second_info;
-      if (g.tree_hash[c] != info.tree_hash) {
-        throw std::invalid_argument(where + ": game " + std::to_string(g.plan.index) +
-                                    " was played with another tree than the manifest's (" +
-                                    info.tree + ", hash " + info.tree_hash + ")");
-      }
-    }
-    t.games.push_back(std::move(g));
   }
-  if (t.games.size() != games_here) {
+  // A running tournament appends each finished game after the manifest's games_here.
+  if (allow_partial && t.damage.empty() && t.games.size() > games_here) games_here = t.games.size();
+  if (allow_partial && t.damage.empty() && t.games.size() < games_here) {
+    t.damage = games_path + ": " + std::to_string(t.games.size()) + " of " +
+               std::to_string(games_here) + " games the manifest says are here";
+  }
+  if (t.games.size() != games_here && t.damage.empty()) {
     throw std::invalid_argument(games_path + ": " + std::to_string(t.games.size()) + " of " +
                                 std::to_string(games_here) + " games the manifest says are here");
   }
@@ -234,17 +267,33 @@ TournamentDir readTournament(const std::string& dir, bool allow_partial) {
   return t;
 }
 
+std::string settingsDifference(const TournamentSettings& a, const TournamentSettings& b) {
+  if (a.loaded_physics.id != b.loaded_physics.id) {
+    return "physics " + (a.loaded_physics.id.empty() ? "unknown" : a.loaded_physics.id) +
+           " against " + (b.loaded_physics.id.empty() ? "unknown" : b.loaded_physics.id);
+  }
+  const std::pair<const PolicyInfo*, const PolicyInfo*> infos[] = {
+      {&a.first_info, &b.first_info}, {&a.second_info, &b.second_info}};
+  for (const auto& [x, y] : infos) {
+    if (x->spec == y->spec && x->tree_hash != y->tree_hash) {
+      return "tree " + x->tree + " hash " + x->tree_hash + " against " + y->tree + " hash " +
+             y->tree_hash + ": the file changed";
+    }
+  }
+  if (a.games != b.games) {
+    return std::to_string(a.games) + " games against " + std::to_string(b.games);
+  }
+  return "different policies, seed or settings";
+}
+
 TournamentDir mergeShards(const std::vector<TournamentDir>& shards) {
   if (shards.empty()) throw std::invalid_argument("nothing to merge");
   const TournamentDir& head = shards.front();
   std::set<int> seen;
   for (const auto& s : shards) {
     if (!(s.settings == head.settings)) {
-      const bool trees = s.settings.first_info.tree_hash != head.settings.first_info.tree_hash ||
-                         s.settings.second_info.tree_hash != head.settings.second_info.tree_hash;
-      throw std::invalid_argument(s.path + " is from another tournament than " + head.path +
-                                  (trees ? " (a tree file changed: its hash differs)"
-                                         : " (different policies, seed or settings)"));
+      throw std::invalid_argument(s.path + " is from another tournament than " + head.path + " (" +
+                                  settingsDifference(head.settings, s.settings) + ")");
     }
     if (s.shard.count != head.shard.count) {
       throw std::invalid_argument(s.path + " is shard " + shardText(s.shard) + " but " + head.path +

@@ -2,6 +2,8 @@
 #include <nlohmann/json.hpp>
 
 #include "tournament_fixtures.h"
+#include "vsss/app/cli.h"
+#include "vsss/app/text_file.h"
 
 using namespace vsss::app;
 using vsss::app::testing::outDir;
@@ -107,4 +109,67 @@ TEST_CASE("reading a directory checks its games against the manifest") {
   std::ofstream(games, std::ios::binary) << "{\n";
   CHECK_THROWS_WITH(readTournament(dir), Catch::Contains("games.jsonl:1:"));
   CHECK_THROWS_WITH(readTournament(outDir("nothing")), Catch::Contains("tournament.json"));
+}
+
+TEST_CASE("a resumed run reads games appended after the manifest, and names a damaged line") {
+  TournamentSettings s = smallTournament(4, 5);
+  validate(s);
+  const std::vector<GameRecord> games = playGames(s, shardGames(s.games, {}), 2);
+  // What a killed run leaves: the manifest of its start (no games) and the games appended since.
+  const std::string dir = outDir("appended");
+  writeTournamentGames(dir, s, {}, {});
+  {
+    GameLog log(dir, {0, 1, 2, 3});
+    log.add(games[1]);  // finishing out of order: held back until game 0 is in
+    CHECK(slurp(fs::path(dir) / "games.jsonl").empty());
+    log.add(games[0]);
+    log.add(games[2]);
+  }
+  const std::string three = slurp(fs::path(dir) / "games.jsonl");
+  CHECK(three ==
+        gameToJson(games[0]) + "\n" + gameToJson(games[1]) + "\n" + gameToJson(games[2]) + "\n");
+  CHECK(readTournament(dir, true).games == std::vector<GameRecord>(games.begin(), games.end() - 1));
+  CHECK_THROWS_WITH(readTournament(dir), Catch::Contains("3 of 0 games"));
+  // A last line cut short by the kill is not a game.
+  std::ofstream(fs::path(dir) / "games.jsonl", std::ios::binary | std::ios::app)
+      << gameToJson(games[3]).substr(0, 40);
+  CHECK(readTournament(dir, true).games.size() == 3);
+  CHECK(readTournament(dir, true).damage.empty());
+  // A damaged line: named, and the games before it are the valid prefix.
+  std::ofstream(fs::path(dir) / "games.jsonl", std::ios::binary)
+      << gameToJson(games[0]) << "\n{\"garbage\": 1}\n"
+      << gameToJson(games[2]) << "\n";
+  const TournamentDir damaged = readTournament(dir, true);
+  CHECK(damaged.games.size() == 1);
+  CHECK_THAT(damaged.damage, Catch::StartsWith((fs::path(dir) / "games.jsonl").string() + ":2: "));
+}
+
+TEST_CASE("games played in another world do not pass as the manifest's") {
+  TournamentSettings s = smallTournament(2, 5);
+  validate(s);
+  const std::string dir = outDir("other-world");
+  std::vector<GameRecord> games = playGames(s, shardGames(s.games, {}), 2);
+  games[1].physics = "p.yaml 0123456789abcdef";  // e.g. the profile file edited mid-run
+  writeTournament(dir, s, {}, games, std::nullopt);
+  CHECK_THROWS_WITH(readTournament(dir),
+                    Catch::Contains("games.jsonl:2: game 1 was played with physics p.yaml "
+                                    "0123456789abcdef, not the manifest's firasim "));
+  // Shards of two worlds: the merge names both.
+  TournamentSettings a = smallTournament(4, 3), b = a;
+  validate(a);
+  b.physics = "real-robot";
+  validate(b);
+  const TournamentDir s0 = readTournament(playInto("w0", a, {0, 2}));
+  const TournamentDir s1 = readTournament(playInto("w1", b, {1, 2}));
+  CHECK_THROWS_WITH(mergeShards({s0, s1}),
+                    Catch::Contains("physics firasim ") && Catch::Contains(" against real-robot "));
+}
+
+TEST_CASE("a full disk is an environment failure naming the file and the OS's reason") {
+  // /dev/full takes the open and refuses the write with ENOSPC, like a full disk.
+  CHECK_THROWS_AS(writeTextFile("/dev/full", "x"), EnvironmentError);
+  CHECK_THROWS_WITH(writeTextFile("/dev/full", "x"),
+                    "cannot write /dev/full: No space left on device");
+  CHECK_THROWS_WITH(writeTextFile("/nonexistent-dir/f.json", "x"),
+                    "cannot create /nonexistent-dir/f.json: No such file or directory");
 }

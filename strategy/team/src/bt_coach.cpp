@@ -159,6 +159,18 @@ BtCoach::BtCoach(const PredicateParams& p, const std::string& tree_file, const E
   } else {
     factory_.registerBehaviorTreeFromFile(tree_file);
   }
+  start();
+}
+
+BtCoach::BtCoach(const PredicateParams& p, const TreeText& tree, const ExtraNodes& extra)
+    : Coach(p) {
+  registerNodes(factory_, this);
+  if (extra) extra(factory_, *this);
+  factory_.registerBehaviorTreeFromText(tree.xml, tree.source);
+  start();
+}
+
+void BtCoach::start() {
   tree_ = factory_.createMainTree();
   bt::Blackboard& bb = tree_.blackboard();
   team_state_ = bb.ref<TeamState>("team_state");

@@ -58,9 +58,27 @@ class OutputDir {
 };
 
 // Throws UsageError unless `dir` holds none of `own` (or `force`, which removes them): the refusal
-// names up to three of the files found.
+// names up to three of the files found, and `why` when given (how that run differs).
 void refuseOtherRun(const std::filesystem::path& dir, const std::string& flag, const OwnFiles& own,
-                    bool force);
+                    bool force, const std::string& why = "");
+
+// Holds `dir` for this process: a second vsss run given the same output directory is refused
+// (UsageError naming `flag` and the other run's pid) instead of replacing the first's files.
+// An advisory lock (flock) on `dir/.vsss-lock`, which holds the pid and is removed on release; the
+// OS drops the lock when the process ends however it ends (kill -9 included), so a stale file
+// never blocks a later run.
+class OutputLock {
+ public:
+  static constexpr const char* kLockName = ".vsss-lock";
+  OutputLock(const std::filesystem::path& dir, const std::string& flag);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
 
 // A report folder name from a scenario's file name and its `name:` (both reduced to [A-Za-z0-9_-],
 // at most 60 characters each), e.g. "penalty_for--penalty-for-blue". Never a path: no separators,

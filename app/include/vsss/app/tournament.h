@@ -7,6 +7,7 @@
 // it wears in a game: the policies swap colours inside each pair of games.
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/app/stats.h"
 #include "vsss/sim/match.h"
@@ -33,11 +35,16 @@ struct TournamentSettings {
   PolicyInfo second_info;
   // --physics: a profile name or a YAML file.
   std::string physics = "firasim";
+  // The profile as validate() read it, once, for every game; compared by its values' hash, so
+  // a resume or merge of games played in another world is refused.
+  LoadedPhysics loaded_physics;
   bool operator==(const TournamentSettings&) const = default;
 };
 
 // Throws UsageError naming the first bad value (unknown policy, games < 1, ...); fills
-// first_info and second_info.
+// first_info and second_info (reading each tree once) and loaded_physics (reading the profile
+// once; a profile file also gets smokeRunPhysics, so a world it cannot simulate is refused
+// before the first game).
 void validate(TournamentSettings& s);
 
 // A share of a tournament: the games i with i % count == index.
@@ -47,7 +54,8 @@ struct Shard {
   bool operator==(const Shard&) const = default;
 };
 
-// Parses "K/N" (0 <= K < N); throws UsageError otherwise.
+// Parses "K/N" (0 <= K < N <= 100000, the most games a tournament has); throws UsageError
+// otherwise.
 Shard parseShard(const std::string& text);
 // The game indices of `shard`, ascending.
 std::vector<int> shardGames(int games, const Shard& shard);
@@ -232,13 +240,51 @@ std::string pairingDirName(int index, const std::string& first, const std::strin
 // (and line) on a missing or malformed file, or games that do not match the manifest's shard;
 // also on an interrupted run (fewer games than the shard has) unless `allow_partial`, when the
 // games are the first ones of the shard.
+//
+// With `allow_partial` (resuming), games.jsonl may also hold games appended after the manifest
+// (a run killed before it saved), a last line cut short by the kill is not a game, and a damaged
+// line does not throw: `damage` names it (file:line: why) and `games` is the valid prefix.
 struct TournamentDir {
   std::string path;  // as given to readTournament
   TournamentSettings settings;
   Shard shard;
   std::vector<GameRecord> games;
+  std::string damage;  // allow_partial only: the first unreadable game, "" if none
 };
 TournamentDir readTournament(const std::string& dir, bool allow_partial = false);
+
+// tournament.json and games.jsonl alone (writeTournament's first part): a running tournament
+// writes them before its games and then appends each finished game to games.jsonl.
+void writeTournamentGames(const std::string& dir, const TournamentSettings& s, const Shard& shard,
+                          const std::vector<GameRecord>& games);
+
+// games.jsonl while games play: add() each finished game (in any order); the games are appended
+// in the order of `indices` as soon as all before them are in, each line by one write (a kill -9
+// loses only the games in hand), with an fsync at most every kSyncSeconds (a power cut loses at
+// most those). The file must exist (writeTournamentGames). Throws EnvironmentError (disk full,
+// read-only) naming the file and the OS's reason.
+class GameLog {
+ public:
+  static constexpr double kSyncSeconds = 2.0;
+  GameLog(const std::string& dir, std::vector<int> indices);
+  ~GameLog();
+  GameLog(const GameLog&) = delete;
+  GameLog& operator=(const GameLog&) = delete;
+  void add(const GameRecord& g);
+
+ private:
+  using Clock = std::chrono::steady_clock;  // when to fsync, never results
+  [[noreturn]] void fail(const char* what) const;
+  std::string path_;
+  std::vector<int> indices_;
+  std::size_t next_ = 0;                // position in indices_ of the next game to append
+  std::map<int, std::string> pending_;  // finished games waiting for an earlier one
+  int fd_ = -1;
+  Clock::time_point last_sync_;
+};
+
+// How two tournaments' settings differ, for a refusal: both physics ids, both tree hashes, ...
+std::string settingsDifference(const TournamentSettings& a, const TournamentSettings& b);
 
 // Combines shard directories into what a single run would hold. Throws std::invalid_argument
 // for shards of different tournaments, overlapping or missing shards.

@@ -24,6 +24,13 @@ class BtCoach : public Coach {
   // Throws bt::TreeError (file, line, node) when it does not load.
   explicit BtCoach(const PredicateParams& p = {}, const std::string& tree_file = "",
                    const ExtraNodes& extra = {});
+  // The same from a tree's text read once beforehand (every game of a tournament plays the
+  // bytes that were hashed); `source` names it in errors.
+  struct TreeText {
+    std::string xml;
+    std::string source;
+  };
+  BtCoach(const PredicateParams& p, const TreeText& tree, const ExtraNodes& extra = {});
   BtCoach(const BtCoach&) = delete;  // the registered nodes point at this coach
   BtCoach& operator=(const BtCoach&) = delete;
   std::string name() const override { return "bt"; }
@@ -50,6 +57,7 @@ class BtCoach : public Coach {
   void forceTeamState(bool attacking) override;
 
  private:
+  void start();  // creates the tree and seeds its blackboard
   void tick(const sim::Observation& obs, double dt_ms);
   void noteChanges();
 
