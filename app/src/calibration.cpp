@@ -5,12 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include "vsss/app/input.h"
 #include "vsss/sim/world.h"
 
 namespace vsss::app {
@@ -18,6 +19,16 @@ namespace {
 
 constexpr double kDegrees = sim::kPi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Sidecar ranges: inside the field's outline and its region bounds (docs/INPUT.md), a ball no
+// faster than the world allows, headings as in scenarios, commands within the widest motor a
+// profile may have, traces of at most a minute (FIRASim's are a few seconds).
+constexpr double kMaxPosition = 2.0;                    // m
+constexpr double kMaxHeadingDegrees = 720.0;            // degrees
+constexpr double kMaxBallSpeed = 10.0;                  // m/s, sim::StateLimits::kMaxBallSpeed
+constexpr double kMaxWheel = 500.0;                     // rad/s, robot.max_wheel_speed's range
+constexpr double kMaxTraceSeconds = 60.0;               // s
+constexpr std::uintmax_t kMaxTraceBytes = 16u << 20;    // 16 MiB; FIRASim's traces are ~20 KiB
+constexpr std::uintmax_t kMaxSidecarBytes = 64u << 10;  // 64 KiB; a sidecar is < 1 KiB
 
 // ---- reading ----------------------------------------------------------------------------------
 
@@ -66,6 +77,19 @@ class SidecarReader {
     for (const auto& x : n) v.push_back(number(x, what));
     return v;
   }
+  // Each of `count` numbers in [lo, hi] `unit` (what a VSSS field and a trace can hold).
+  std::vector<double> ranged(const YAML::Node& n, const char* what, std::size_t count, double lo,
+                             double hi, const char* unit) const {
+    std::vector<double> v = numbers(n, what, count);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!(v[i] >= lo && v[i] <= hi)) {
+        char range[96];
+        std::snprintf(range, sizeof range, " must be in [%g, %g] %s", lo, hi, unit);
+        fail(n[i], std::string(what) + range);
+      }
+    }
+    return v;
+  }
   void keys(const YAML::Node& n, const char* what,
             std::initializer_list<std::string> allowed) const {
     if (!n.IsMap()) fail(n, std::string(what) + " must be a mapping");
@@ -95,15 +119,22 @@ class SidecarReader {
     }
     if (const YAML::Node r = root["robot"]) {
       const auto v = numbers(r, "robot (x, y, heading in degrees)", 3);
+      for (int i = 0; i < 2; ++i) {
+        if (!(std::fabs(v[i]) <= kMaxPosition)) fail(r[i], "a robot position must be in [-2, 2] m");
+      }
+      if (!(std::fabs(v[2]) <= kMaxHeadingDegrees)) {
+        fail(r[2], "a heading must be in [-720, 720] degrees");
+      }
       s.robot = sim::Pose{{v[0], v[1]}, v[2] * kDegrees};
     }
     if (const YAML::Node b = root["ball"]) {
       keys(b, "ball", {"position", "velocity"});
       if (!b["position"]) fail(b, "ball needs 'position'");
-      const auto p = numbers(b["position"], "ball position", 2);
+      const auto p = ranged(b["position"], "ball position", 2, -kMaxPosition, kMaxPosition, "m");
       sim::BallState ball{{p[0], p[1]}, {0.0, 0.0}};
       if (b["velocity"]) {
-        const auto v = numbers(b["velocity"], "ball velocity", 2);
+        const auto v =
+            ranged(b["velocity"], "ball velocity", 2, -kMaxBallSpeed, kMaxBallSpeed, "m/s");
         ball.velocity = {v[0], v[1]};
       }
       s.ball = ball;
@@ -115,11 +146,12 @@ class SidecarReader {
         if (!c["at"] || !c["wheels"]) fail(c, "a command needs 'at' and 'wheels'");
         TimedCommand tc;
         tc.at = number(c["at"], "at");
-        if (tc.at < 0.0) fail(c["at"], "at must be >= 0");
+        if (!(tc.at >= 0.0 && tc.at <= kMaxTraceSeconds)) fail(c["at"], "at must be in [0, 60] s");
         if (!s.commands.empty() && tc.at < s.commands.back().at) {
           fail(c["at"], "commands must be in time order");
         }
-        const auto w = numbers(c["wheels"], "wheels (left, right in rad/s)", 2);
+        const auto w =
+            ranged(c["wheels"], "wheels (left, right in rad/s)", 2, -kMaxWheel, kMaxWheel, "rad/s");
         tc.wheels = {w[0], w[1]};
         s.commands.push_back(tc);
       }
@@ -350,8 +382,12 @@ Trace readTrace(const std::string& csv_path) {
   Trace tr;
   tr.path = csv_path;
   tr.name = std::filesystem::path(csv_path).stem().string();
-  std::ifstream in(csv_path);
-  if (!in) throw TraceError(csv_path + ": cannot read the trace");
+  std::istringstream in;
+  try {
+    in.str(readInputFile(csv_path, kMaxTraceBytes));  // a FIFO, device or folder: refused
+  } catch (const std::invalid_argument& e) {
+    throw TraceError(e.what());
+  }
   std::string line;
   if (!std::getline(in, line)) throw TraceError(csv_path + ":1: empty trace");
   const auto header = splitCsv(line);
@@ -399,18 +435,13 @@ Trace readTrace(const std::string& csv_path) {
 
   std::filesystem::path sidecar = csv_path;
   sidecar.replace_extension(".yaml");
-  std::ifstream side(sidecar);
-  if (!side) {
-    throw TraceError(sidecar.string() + ": cannot read the trace's sidecar (placements, commands)");
-  }
-  std::ostringstream text;
-  text << side.rdbuf();
   const SidecarReader r(sidecar.string());
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw TraceError(sidecar.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    // Bounded, one document, no key given twice (docs/INPUT.md).
+    root = loadYamlDocument(readInputFile(sidecar.string(), kMaxSidecarBytes), sidecar.string());
+  } catch (const std::invalid_argument& e) {
+    throw TraceError(std::string(e.what()) + " (the trace's sidecar: placements, commands)");
   }
   tr.setup = r.read(root);
   if (tr.setup.kind.rfind("robot", 0) == 0 && !tr.has_robot) {

@@ -1,5 +1,6 @@
 #include "vsss/app/cli.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace vsss::app {
@@ -12,6 +13,12 @@ int guarded(const std::string& command, const std::function<int()>& body) {
               << "  (see: vsss " << command << " --help)\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
+    std::cerr << "vsss " << command << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const EnvironmentError& e) {
+    std::cerr << "vsss " << command << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "vsss " << command << ": error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

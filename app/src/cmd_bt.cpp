@@ -92,6 +92,11 @@ int validate(int argc, char** argv) {
   registerEnums(factory, result);
   factory.registerBehaviorTreeFromText(readInputFile(file, kMaxTreeBytes), file);  // bounded
   const std::vector<std::string> declared = bt::addPlaceholders(factory);
+  if (result.count("coach") && !declared.empty()) {
+    // The coach builds its tree from registered nodes only: `vsss match` would refuse these.
+    throw UsageError(file + ": declared in <TreeNodesModel> but not a node of the coach: " +
+                     joined(declared) + " (vsss match would refuse the tree)");
+  }
   const std::string main_id = factory.mainTreeId();
   for (const std::string& id : factory.registeredBehaviorTrees()) factory.createTree(id);
   const bt::Tree tree = factory.createTree(main_id);

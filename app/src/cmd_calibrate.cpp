@@ -10,7 +10,9 @@
 #include "commands.h"
 #include "vsss/app/calibration.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/output_dir.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/text_file.h"
 #include "vsss/sim/physics_profiles.h"
 
 namespace vsss::app {
@@ -43,19 +45,41 @@ bool printComparison(const TraceComparison& c) {
   return c.ok();
 }
 
-void writeReplay(const std::filesystem::path& path, const std::vector<TraceFrame>& frames) {
-  std::FILE* f = std::fopen(path.string().c_str(), "w");
-  if (!f) throw UsageError("cannot write " + path.string());
-  std::fprintf(f,
-               "t,ball_x,ball_y,ball_vx,ball_vy,robot_x,robot_y,robot_theta,robot_vx,robot_vy,"
-               "robot_omega\n");
+std::string replayCsv(const std::vector<TraceFrame>& frames) {
+  std::string out =
+      "t,ball_x,ball_y,ball_vx,ball_vy,robot_x,robot_y,robot_theta,robot_vx,robot_vy,"
+      "robot_omega\n";
+  char line[256];
   for (const auto& r : frames) {
-    std::fprintf(f, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", r.t, r.ball.x,
-                 r.ball.y, r.ball_velocity.x, r.ball_velocity.y, r.robot.position.x,
-                 r.robot.position.y, r.robot.heading, r.robot_velocity.x, r.robot_velocity.y,
-                 r.robot_omega);
+    std::snprintf(line, sizeof line, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
+                  r.t, r.ball.x, r.ball.y, r.ball_velocity.x, r.ball_velocity.y, r.robot.position.x,
+                  r.robot.position.y, r.robot.heading, r.robot_velocity.x, r.robot_velocity.y,
+                  r.robot_omega);
+    out += line;
   }
-  std::fclose(f);
+  return out;
+}
+
+// --write-replays DIR: never the traces' own folder (our replay would replace FIRASim's
+// reference, and the next calibration would compare our world with itself); a DIR holding
+// replays of these traces is refused (another run's files); written staged and renamed.
+void writeReplays(const std::filesystem::path& dir, const std::vector<Trace>& traces,
+                  const sim::SimConfig& physics) {
+  std::error_code ec;
+  for (const Trace& tr : traces) {
+    const auto folder = std::filesystem::path(tr.path).parent_path();
+    if (std::filesystem::equivalent(folder.empty() ? "." : folder, dir, ec)) {
+      throw UsageError("--write-replays " + dir.string() + " is the folder of the trace " +
+                       tr.path + ": a replay would replace FIRASim's reference; choose another");
+    }
+  }
+  OwnFiles names;
+  for (const Trace& tr : traces) names.push_back(tr.name + ".csv");
+  OutputDir out(dir, "--write-replays", names, false);
+  for (const Trace& tr : traces) {
+    writeTextFile(out.staging() / (tr.name + ".csv"), replayCsv(replayTrace(tr, physics)));
+  }
+  out.commit();
 }
 
 std::vector<std::string> splitKeys(const std::string& s) {
@@ -121,10 +145,7 @@ int runCalibrate(int argc, char** argv) {
     }
 
     if (args.count("write-replays")) {
-      const std::filesystem::path dir = args["write-replays"].as<std::string>();
-      std::filesystem::create_directories(dir);
-      for (const Trace& tr : traces)
-        writeReplay(dir / (tr.name + ".csv"), replayTrace(tr, physics));
+      writeReplays(args["write-replays"].as<std::string>(), traces, physics);
     }
     std::printf("physics: %s\n\n", sim::describePhysics(physics).c_str());
     bool ok = true;

@@ -1,7 +1,9 @@
 // vsss match: one game between two named policies with the automatic referee.
+#include <cerrno>
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <optional>
 
@@ -51,7 +53,13 @@ int runMatch(int argc, char** argv) {
     std::printf("state hash: %016" PRIx64 "\nreal-time factor: %.0fx (%.2f s wall)\n",
                 result.final_hash, result.time / wall, wall);
     if (record) {
-      match.recording()->save(record->temporary());
+      try {
+        errno = 0;
+        match.recording()->save(record->temporary());
+      } catch (const std::runtime_error& e) {  // disk full, read-only: the path and the reason
+        throw EnvironmentError(std::string(e.what()) + " (" +
+                               (errno ? std::strerror(errno) : "write failed") + ")");
+      }
       record->commit();
       std::printf("recording: %s (%zu ticks)\n", flags.record_path->c_str(),
                   match.recording()->snapshots.size());

@@ -22,6 +22,7 @@ constexpr int kMinSide = 64;        // px; smaller frames have no room for the h
 constexpr int kMaxSide = 4096;      // px
 constexpr int kMaxSheet = 64;       // frames on a contact sheet
 constexpr double kMaxTrail = 60.0;  // s
+constexpr long kMaxFrames = 36000;  // a whole 10-minute game at 60 Hz, frame by frame
 
 // "800x700" -> {800, 700}; anything else is a usage error.
 std::pair<int, int> parseSize(const std::string& text) {
@@ -124,11 +125,49 @@ int runRender(int argc, char** argv) {
     const double t1 = args.count("to") ? flagNumber(args, "to", limits::kRecordingTime)
                                        : rec.snapshots.back().world.time;
     const auto [first, last] = ticksBetween(rec, t0, t1);
+    const long frames = static_cast<long>((last - first) / o.every) + 1;
+    if (frames > kMaxFrames) {
+      throw UsageError(std::to_string(frames) + " frames is more than " +
+                       std::to_string(kMaxFrames) + ": narrow --from/--to or raise --every");
+    }
 
     const std::string out = args["out"].as<std::string>();
+    // --video FILE: never the recording, never another file without --force; written under a
+    // temporary name (keeping the extension the encoder goes by) and renamed when complete.
+    std::filesystem::path video_tmp;
+    const std::string video = o.video;
+    if (!video.empty()) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(video, path, ec)) {
+        throw UsageError("--video " + video + " is the recording itself");
+      }
+      if (std::filesystem::exists(video, ec) && !args.count("force")) {
+        throw UsageError("--video " + video + " already exists; give --force to replace it");
+      }
+      const std::filesystem::path v(video);
+      video_tmp = v.parent_path() / (".partial-" + std::to_string(static_cast<long>(getpid())) +
+                                     "-" + v.filename().string());
+      o.video = video_tmp.string();
+    }
+    struct RemoveUnlessMoved {
+      std::filesystem::path p;
+      ~RemoveUnlessMoved() {
+        std::error_code ec;
+        if (!p.empty()) std::filesystem::remove(p, ec);
+      }
+    } video_guard{video_tmp};
     OutputDir dir(out, "--out", kFrameFiles, args.count("force") > 0);
     FrameWindow w = writeFrameWindow(rec, first, last, dir.staging(), o);
     dir.commit();
+    if (!video.empty()) {
+      std::error_code ec;
+      std::filesystem::rename(video_tmp, video, ec);
+      if (ec)
+        throw EnvironmentError("cannot rename " + video_tmp.string() + " to " + video + ": " +
+                               ec.message());
+      video_guard.p.clear();
+      o.video = video;
+    }
     w.contact_sheet = (std::filesystem::path(out) / "contact_sheet.png").string();
     std::printf(
         "wrote %zu frames (t %.3f..%.3f s, every %d tick%s, %dx%d) to %s; contact sheet %s\n",

@@ -73,12 +73,45 @@ input_test("render --every 0" 2 "--every '0' is outside the allowed range: must 
            render /dev/zero --every 0 --out @TMP@/f)
 input_test("bt run --ticks 1e9" 2 "--ticks '1e9' is not a decimal whole number"
            bt run tests/bt/data/cli/sequence.xml --ticks 1e9)
+input_test("physics stop_speed 0 (hung for ever)" 2
+           "stop_speed_zero.yaml:2:15: 'ball.stop_speed' = 0 is out of range (0, 0.5]"
+           sim --seconds 1 --physics tests/app/physics/stop_speed_zero.yaml)
+input_test("physics wheel_radius 1e-300 (hung for ever)" 2
+           "'robot.wheel_radius' = 1e-300 is out of range [0.005, 0.05]"
+           sim --seconds 1 --physics tests/app/physics/wheel_radius_tiny.yaml)
+input_test("physics dt 1e-300 (0 ticks, or memory)" 2 "'dt' = 1e-300 is out of range [0.001, 0.05]"
+           sim --seconds 1 --physics tests/app/physics/dt_tiny.yaml)
+input_test("physics robots faster than recordings allow" 2
+           "robots would drive faster than 2.5 m/s"
+           match --blue bt --yellow fsm --physics tests/app/physics/too_fast.yaml)
+input_test("tournament --shard 0/100001 (written, then refused by the reader)" 2
+           "--shard must be K/N with 0 <= K < N <= 100000"
+           tournament --blue bt --yellow fsm --shard 0/100001 --out @TMP@/t)
+input_test("--games auto with a pilot whose sd is 0 (planned 4 games)" 2
+           "pilot games all ended with the same goal difference (sd 0)"
+           tournament --blue idle --yellow idle --games auto --effect 0.5 --pilot 2 --duration 2
+           --out @TMP@/t)
+input_test("a bt: tree may not be a device" 2 "/dev/zero: not a regular file (a device)"
+           tournament --blue bt:/dev/zero --yellow fsm --out @TMP@/t)
+input_test("calibrate --write-replays never replaces FIRASim's traces" 2
+           "is the folder of the trace tests/data/firasim/ball_roll_v0.5.csv"
+           calibrate tests/data/firasim/ball_roll_v0.5.csv --write-replays tests/data/firasim)
+input_test("calibrate refuses a FIFO-like trace (a device) unopened" 2
+           "/dev/zero: not a regular file (a device)" calibrate /dev/zero)
+input_test("bt validate --coach refuses a node the coach does not have (was OK)" 2
+           "declared in <TreeNodesModel> but not a node of the coach: Dribble"
+           bt validate --coach tests/bt/data/cli/declared_only.xml)
+input_test("bt validate without --coach accepts a declared-only node" 0 "declared only: Dribble"
+           bt validate tests/bt/data/cli/declared_only.xml)
 input_test("merge refuses a directory without a manifest" 2 "tournament.json: no such file"
            merge @TMP@ --out @TMP@/m)
 
 set(outputs_check ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs_check.sh)
 foreach(case tournament-refuses-another-run tournament-interrupt-resumes merge-refuses-another-run
-             render-refuses-and-force-clears record-checked-before-the-game reports-stay-inside)
+             render-refuses-and-force-clears record-checked-before-the-game reports-stay-inside
+             tournament-kill9-keeps-finished-games tournament-repeated-signal tournament-locks-out
+             tournament-extends-and-reruns tournament-damaged-run tournament-reads-inputs-once
+             merge-refuses-other-physics bt-tree-inputs-bounded render-video-refuses-and-stages)
   add_test(NAME "app: outputs ${case}" COMMAND sh ${outputs_check} $<TARGET_FILE:vsss> ${case})
   set_tests_properties("app: outputs ${case}" PROPERTIES LABELS app)
 endforeach()

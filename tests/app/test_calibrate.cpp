@@ -89,7 +89,26 @@ TEST_CASE("trace sidecars are read strictly, naming the file and line") {
   const std::string no_sidecar = VSSS_BINARY_DIR "/calibrate_scratch/none.csv";
   std::filesystem::copy_file(kTraces + "ball_roll_v0.5.csv", no_sidecar,
                              std::filesystem::copy_options::overwrite_existing);
-  CHECK_THAT(errorOf([&] { readTrace(no_sidecar); }), Catch::Contains("none.yaml: cannot read"));
+  CHECK_THAT(errorOf([&] { readTrace(no_sidecar); }), Catch::Contains("none.yaml: no such file"));
+  // Like every YAML input: no key twice, one document, every number in a range with its unit.
+  const std::string twice =
+      traceWithSidecar("twice", "kind: robot_straight\nrobot: [0, 0, 0]\nrobot: [1, 0, 0]\n");
+  CHECK_THAT(errorOf([&] { readTrace(twice); }), Catch::Contains("duplicate key 'robot'"));
+  const std::string two_docs =
+      traceWithSidecar("two_docs", "kind: robot_straight\nrobot: [0, 0, 0]\n---\nkind: x\n");
+  CHECK_THAT(errorOf([&] { readTrace(two_docs); }), Catch::Contains("a second YAML document"));
+  const std::string far =
+      traceWithSidecar("far", "kind: ball_roll\nball: {position: [1e300, 0]}\n");
+  CHECK_THAT(errorOf([&] { readTrace(far); }),
+             Catch::Contains("far.yaml:2:19: ball position must be in [-2, 2] m"));
+  const std::string fast = traceWithSidecar(
+      "fast", "kind: robot_straight\nrobot: [0, 0, 0]\ncommands:\n  - {at: 0, wheels: [1e9, 0]}\n");
+  CHECK_THAT(errorOf([&] { readTrace(fast); }),
+             Catch::Contains("wheels (left, right in rad/s) must be in [-500, 500] rad/s"));
+  // The trace itself through the bounded reader: a device or a folder is refused unopened.
+  CHECK_THAT(errorOf([&] { readTrace("/dev/zero"); }),
+             Catch::Contains("/dev/zero: not a regular file (a device)"));
+  CHECK_THAT(errorOf([&] { readTrace(VSSS_BINARY_DIR); }), Catch::Contains("not a regular file"));
 }
 
 TEST_CASE("a physics file overrides fields of its base profile") {
@@ -111,7 +130,26 @@ TEST_CASE("a physics file is strict: unknown keys, wrong types and ranges name f
   CHECK(errorOf([] { parsePhysics("robot:\n  mass: heavy\n", "p.yaml"); }) ==
         "p.yaml:2:9: 'robot.mass' must be a number, not 'heavy'");
   CHECK(errorOf([] { parsePhysics("robot:\n  mass: -1\n", "p.yaml"); }) ==
-        "p.yaml:2:9: 'robot.mass' = -1 is out of range (0, 100] (kg)");
+        "p.yaml:2:9: 'robot.mass' = -1 is out of range [0.05, 10] (kg)");
+  // Where a model divides, a zero or a denormal is refused (these hung Box2D for ever).
+  CHECK(errorOf([] { parsePhysics("ball:\n  stop_speed: 0\n", "p.yaml"); }) ==
+        "p.yaml:2:15: 'ball.stop_speed' = 0 is out of range (0, 0.5] (m/s)");
+  CHECK(errorOf([] {
+          parsePhysics("robot: {wheel_radius: 1e-300}\n", "p.yaml");
+        }).starts_with("p.yaml:1:23: 'robot.wheel_radius' = 1e-300 is out of range [0.005"));
+  CHECK(errorOf([] {
+          parsePhysics("dt: 1e-300\n", "p.yaml");
+        }).starts_with("p.yaml:1:5: 'dt' = 1e-300 is out of range [0.001, 0.05]"));
+  // Fields in range that together make robots faster than a recording may hold.
+  CHECK(errorOf([] {
+          parsePhysics("robot: {wheel_radius: 0.05, max_wheel_speed: 100}\n", "p.yaml");
+        }).find("robots would drive faster than 2.5 m/s") != std::string::npos);
+  CHECK(errorOf([] {
+          parsePhysics("robot: {wheel_track: 0.02, wheel_radius: 0.04}\n", "p.yaml");
+        }).find("spins a robot at") != std::string::npos);
+  CHECK(errorOf([] {
+          parsePhysics("dt: 0.05\nsubsteps: 1\n", "p.yaml");
+        }).find("per physics step, outside") != std::string::npos);
   CHECK(errorOf([] {
           parsePhysics("substeps: 2.5\n", "p.yaml");
         }).starts_with("p.yaml:1:11: 'substeps' = 2.5 is out of range [1, 100], a whole number"));

@@ -20,8 +20,15 @@ struct UsageError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// The environment refused a file or folder (disk full, read-only, no permission): the message
+// names the path and the OS's reason. Exit 2, like bad input: nothing in the program is wrong.
+struct EnvironmentError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Runs `body`, mapping errors to exit codes: cxxopts errors, UsageError and any
-// std::invalid_argument (the libraries' bad-input errors) -> 2; other exceptions -> 3.
+// std::invalid_argument (the libraries' bad-input errors), EnvironmentError and
+// std::filesystem::filesystem_error (a path and the OS's reason) -> 2; other exceptions -> 3.
 // Messages go to stderr as "vsss <command>: error: ...".
 int guarded(const std::string& command, const std::function<int()>& body);
 

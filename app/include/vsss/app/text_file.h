@@ -5,7 +5,8 @@
 
 namespace vsss::app {
 
-// Replaces `path` with `text` (bytes as given); throws std::runtime_error naming the file.
+// Replaces `path` with `text` (bytes as given); throws EnvironmentError naming the file and the
+// OS's reason (disk full, read-only, permission).
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace vsss::app

@@ -1,0 +1,2 @@
+ball:
+  stop_speed: 0

@@ -1,0 +1,2 @@
+robot:
+  wheel_radius: 1e-300
