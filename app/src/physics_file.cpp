@@ -149,7 +149,7 @@ sim::WorldState smokeRunPhysics(const sim::SimConfig& c) {
   sim::World world(c);
   world.place(sim::kickoffLineup(world.field()));
   sim::Placement strike;
-  strike.ball = sim::BallState{{0.0, 0.0}, {-3.0, 0.5}};  // m, m/s: at the blue robots
+  strike.ball = sim::BallState{{0.0, 0.0}, {-8.0, 1.0}};  // m, m/s: hard at the blue robots
   world.place(strike);
   sim::Commands full{};
   const double w = c.robot.max_wheel_speed;  // rad/s

@@ -22,6 +22,18 @@ namespace vsss::app {
 
 namespace {
 
+// The physics the games were played with, as the run read it once (an old manifest without its
+// id: the profile as named, never a re-read of a file that may have changed).
+std::string physicsId(const TournamentSettings& s) {
+  if (!s.loaded_physics.id.empty()) return s.loaded_physics.id;
+  if (const auto named = sim::namedProfile(s.physics)) return sim::describePhysics(*named);
+  return s.physics;
+}
+
+}  // namespace
+
+namespace {
+
 using Json = nlohmann::ordered_json;
 
 // The paper's experiment: 250 games of 10 minutes, BT-based team vs FSM-based team in FIRASim
@@ -210,7 +222,7 @@ Document buildReport(const TournamentSettings& s, const Shard& shard, const Tour
       fmt(" of %g s of play each (two halves), vision noise %g m "
           "and %g rad, tournament seed %llu.",
           s.duration, s.vision_noise, s.heading_noise, static_cast<unsigned long long>(s.seed)) +
-      " Physics: " + sim::describePhysics(loadPhysics(s.physics)) + " (docs/SIM.md)."});
+      " Physics: " + physicsId(s) + " (docs/SIM.md)."});
   intro.blocks.push_back(Paragraph{
       "All numbers are from " + a +
       "'s point of view, whatever colour it wears: the policies swap colours inside each pair "
@@ -534,7 +546,7 @@ Json summaryJson(const TournamentSettings& s, const Shard& shard, const Tourname
         {"duration", s.duration},
         {"vision_noise", s.vision_noise},
         {"heading_noise", s.heading_noise},
-        {"physics", sim::describePhysics(loadPhysics(s.physics))}}},
+        {"physics", physicsId(s)}}},
       {"results",
        {{"wins", ratioJson(r.wins, r.games, r.wins_ci)},
         {"ties", ratioJson(r.ties, r.games, r.ties_ci)},

@@ -355,23 +355,27 @@ struct World::Impl {
   // Before Box2D moves the bodies: every velocity finite and below the world's limits (Box2D's
   // time-of-impact loop never ends on a NaN or 1e38 m/s).
   void requireBoundedVelocities() const {
-    const auto bad = [](b2Vec2 v, double limit) {
-      const double speed = std::hypot(double{v.x}, double{v.y}) / kUnitsPerMetre;
-      return !(speed <= limit);  // also NaN
+    const auto speedOf = [](const b2Body* b) {
+      const b2Vec2 v = b->GetLinearVelocity();
+      return std::hypot(double{v.x}, double{v.y}) / kUnitsPerMetre;  // m/s
     };
-    if (bad(ball->GetLinearVelocity(), StateLimits::kMaxBallSpeed)) {
-      impossible("the ball has a velocity beyond " + std::to_string(StateLimits::kMaxBallSpeed) +
-                     " m/s or not finite",
-                 "ball.");
+    char why[160];
+    const double ball_speed = speedOf(ball);
+    if (!(ball_speed <= StateLimits::kMaxBallSpeed)) {  // also NaN
+      std::snprintf(why, sizeof why, "the ball moves at %.3g m/s, more than the %.3g m/s possible",
+                    ball_speed, StateLimits::kMaxBallSpeed);
+      impossible(why, "ball.");
     }
     for (int t = 0; t < kTeams; ++t) {
       for (int i = 0; i < kRobotsPerTeam; ++i) {
         const b2Body* r = robots[t][i];
-        if (bad(r->GetLinearVelocity(), StateLimits::kMaxRobotSpeed) ||
-            !(std::fabs(r->GetAngularVelocity()) <= StateLimits::kMaxAngularSpeed)) {
-          impossible(robotName(static_cast<Team>(t), i) +
-                         " has a velocity beyond the world's limits or not finite",
-                     "robot.");
+        const double speed = speedOf(r), turn = std::fabs(r->GetAngularVelocity());
+        if (!(speed <= StateLimits::kMaxRobotSpeed) || !(turn <= StateLimits::kMaxAngularSpeed)) {
+          std::snprintf(why, sizeof why,
+                        " moves at %.3g m/s turning at %.3g rad/s, beyond the %.3g m/s and %.3g "
+                        "rad/s possible",
+                        speed, turn, StateLimits::kMaxRobotSpeed, StateLimits::kMaxAngularSpeed);
+          impossible(robotName(static_cast<Team>(t), i) + why, "robot.");
         }
       }
     }

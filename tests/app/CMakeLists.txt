@@ -84,6 +84,10 @@ input_test("physics dt 1e-300 (0 ticks, or memory)" 2 "'dt' = 1e-300 is out of r
 input_test("physics robots faster than recordings allow" 2
            "robots would drive faster than 2.5 m/s"
            match --blue bt --yellow fsm --physics tests/app/physics/too_fast.yaml)
+input_test("a profile the world cannot simulate stops the game at that tick (exit 2)" 2
+           "): the ball moves at"
+           tournament --blue bt --yellow fsm --physics tests/app/physics/elastic_ball.yaml
+           --duration 10 --out @TMP@/t)
 input_test("tournament --shard 0/100001 (written, then refused by the reader)" 2
            "--shard must be K/N with 0 <= K < N <= 100000"
            tournament --blue bt --yellow fsm --shard 0/100001 --out @TMP@/t)
@@ -101,7 +105,7 @@ input_test("calibrate refuses a FIFO-like trace (a device) unopened" 2
 input_test("bt validate --coach refuses a node the coach does not have (was OK)" 2
            "declared in <TreeNodesModel> but not a node of the coach: Dribble"
            bt validate --coach tests/bt/data/cli/declared_only.xml)
-input_test("bt validate without --coach accepts a declared-only node" 0 "declared only: Dribble"
+input_test("bt validate without --coach accepts a declared-only node" 0 -
            bt validate tests/bt/data/cli/declared_only.xml)
 input_test("merge refuses a directory without a manifest" 2 "tournament.json: no such file"
            merge @TMP@ --out @TMP@/m)

@@ -118,12 +118,16 @@ TEST_CASE("games auto plays the games the effect needs") {
   // From a pilot: at least the pilot's games, as many as its sd asks for.
   const std::string pilot = outDir("auto-pilot");
   REQUIRE(tournament({"--blue", "bt", "--yellow", "fsm", "--games", "auto", "--effect", "3",
-                      "--pilot", "4", "--duration", "10", "--out", pilot}) == kExitOk);
+                      "--pilot", "4", "--duration", "60", "--out", pilot}) == kExitOk);
   const auto games = lines(fs::path(pilot) / "games.jsonl");
   std::vector<double> d;
   for (std::size_t i = 0; i < 4; ++i) d.push_back(games[i]["difference"].get<double>());
-  const long expected = std::max(4L, sampleSd(d) > 0 ? *valuesNeeded(3, sampleSd(d)) : 2L);
-  CHECK(static_cast<long>(games.size()) == expected);
+  REQUIRE(sampleSd(d) > 0);
+  CHECK(static_cast<long>(games.size()) == std::max(4L, *valuesNeeded(3, sampleSd(d))));
+  // A pilot whose games all end alike (sd 0) plans nothing: it used to plan "4 games to detect".
+  CHECK(tournament({"--blue", "bt", "--yellow", "fsm", "--games", "auto", "--effect", "3",
+                    "--pilot", "4", "--duration", "10", "--out", outDir("auto-sd0")}) ==
+        kExitBadInput);
 }
 
 TEST_CASE("bad pairings and game counts are refused with exit code 2") {

@@ -68,7 +68,7 @@ TEST_CASE("bad specs are usage errors that name the spec") {
   CHECK(message("tikitaka") == "unknown policy 'tikitaka' (known: bt, fsm, idle, chaser)");
   CHECK(message("bt:") == "policy 'bt:': bt: needs a tree file after the colon");
   CHECK(message("bt:no/such.xml") ==
-        "policy 'bt:no/such.xml': cannot read the tree file no/such.xml");
+        "policy 'bt:no/such.xml': the tree file no/such.xml: no such file");
   CHECK(message("fsm:transitions=0") ==
         "policy 'fsm:transitions=0': transitions must be a whole number from 1 to 64, not '0'");
   CHECK(message("fsm:transitions=2x") ==
