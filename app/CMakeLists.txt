@@ -39,7 +39,7 @@ vsss_app_room(vsss_app_scenario scenario
 # from any frames log (our recordings, FIRASim's frames.csv).
 vsss_app_room(vsss_app_tournament tournament
   SOURCES game_log.cpp game_stats.cpp stats.cpp tournament.cpp tournament_files.cpp
-          tournament_report.cpp tournament_summary.cpp
+          tournament_log.cpp tournament_report.cpp tournament_summary.cpp
   PUBLIC_LIBS vsss_app_teams vsss_app_report
   PRIVATE_LIBS LibLZMA::LibLZMA Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 
@@ -83,6 +83,15 @@ if(VSSS_FUZZ)
   foreach(room io report teams scenario tournament calibration)
     target_compile_options(vsss_app_${room} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   endforeach()
+  # Physics profiles, read and then simulated a few seconds: the profile reader and the world
+  # alone (no strategy, no reports), so the target builds from vsss_sim and two files.
+  add_executable(fuzz_physics fuzz/fuzz_physics.cpp io/src/physics_file.cpp
+                 io/src/input.cpp)
+  target_include_directories(fuzz_physics PRIVATE io/include)
+  target_link_libraries(fuzz_physics PRIVATE vsss_sim yaml-cpp cxxopts::cxxopts)
+  target_compile_options(fuzz_physics PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_physics PRIVATE -fsanitize=fuzzer,address,undefined)
+  vsss_target_defaults(fuzz_physics)
   foreach(target fuzz_scenario_yaml fuzz_manifest)
     add_executable(${target} fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE vsss_app)
