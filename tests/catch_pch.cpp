@@ -1,0 +1,2 @@
+// Holds the precompiled catch.hpp that every test executable reuses (tests/CMakeLists.txt).
+#include <catch2/catch.hpp>
