@@ -1,8 +1,19 @@
 add_subdirectory(net)  # vsss_net: the league's protocols over UDP (docs/NETWORK.md)
 
+# The build's version (app/include/vsss/app/version.h): `git describe` is rerun at every build and
+# the generated file rewritten only when it changes.
+set(version_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(vsss_version_file
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${version_cpp}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${version_cpp}
+  COMMENT "vsss version from git describe")
+
 # vsss_app: the wiring layer (policy registry, scenario runner, tournament); vsss: the CLI.
 vsss_library(vsss_app
   SOURCES
+    ${version_cpp}
     src/calibration.cpp
     src/calibration_fit.cpp
     src/cli.cpp
@@ -25,6 +36,7 @@ vsss_library(vsss_app
     src/tournament_summary.cpp
   PUBLIC_LIBS vsss_sim vsss_strategy vsss_render cxxopts::cxxopts
   PRIVATE_LIBS yaml-cpp Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+add_dependencies(vsss_app vsss_version_file)
 
 # The subcommands, one file each (app/src/commands.h), as a library: the vsss binary and the tests
 # that run a subcommand in-process link the same objects.

@@ -3,6 +3,7 @@
 #include "vsss/app/cli.h"
 #include "vsss/app/input.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/version.h"
 
 namespace vsss::app {
 
@@ -40,6 +41,7 @@ GameFlags readGameFlags(const cxxopts::ParseResult& args, const std::string& com
   c.sim = loadPhysics(args["physics"].as<std::string>());
   c.record = args.count("record") > 0;
   if (c.record) f.record_path = args["record"].as<std::string>();
+  c.build = std::string(buildVersion());
   c.description = "vsss " + command + " --blue " + f.blue + " --yellow " + f.yellow + " --seed " +
                   std::to_string(c.seed);
   return f;

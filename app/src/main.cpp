@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/version.h"
 
 namespace {
 
@@ -33,7 +34,8 @@ constexpr Subcommand kSubcommands[] = {
 
 void printUsage(std::ostream& out) {
   out << "vsss: deterministic VSSS simulator, behavior-tree coach and regression runner\n\n"
-         "usage: vsss <command> [options]   (vsss <command> --help for its options)\n\n"
+         "usage: vsss <command> [options]   (vsss <command> --help for its options)\n"
+         "       vsss --version                 (version, commit, build type)\n\n"
          "commands:\n";
   for (const auto& c : kSubcommands) {
     out << "  " << c.name << std::string(12 - c.name.size(), ' ') << c.summary << "\n";
@@ -50,6 +52,10 @@ int main(int argc, char** argv) {
   const std::string_view word = argv[1];
   if (word == "-h" || word == "--help" || word == "help") {
     printUsage(std::cout);
+    return vsss::app::kExitOk;
+  }
+  if (word == "--version" || word == "version") {
+    std::cout << "vsss " << vsss::app::buildVersion() << "\n";
     return vsss::app::kExitOk;
   }
   for (const auto& c : kSubcommands) {

@@ -12,6 +12,7 @@
 
 #include "vsss/app/frames.h"
 #include "vsss/app/html.h"
+#include "vsss/app/version.h"
 
 namespace vsss::app {
 namespace {
@@ -359,7 +360,9 @@ std::string writeFailureReport(const Scenario& s, const ScenarioResult& r,
        << "<tr><th>seed</th><td>" << s.seed << "</td></tr>"
        << "<tr><th>file</th><td><code>" << escapeHtml(s.file) << "</code></td></tr>"
        << "<tr><th>teams</th><td>blue " << escapeHtml(s.team(sim::Team::Blue).policy) << ", yellow "
-       << escapeHtml(s.team(sim::Team::Yellow).policy) << "</td></tr></table>\n";
+       << escapeHtml(s.team(sim::Team::Yellow).policy) << "</td></tr>"
+       << "<tr><th>vsss</th><td>" << escapeHtml(std::string(buildVersion()))
+       << "</td></tr></table>\n";
 
   html << "<h2>Expectations</h2>\n<table><tr><th>status</th><th>section</th><th>expectation</th>"
           "<th>detail</th></tr>\n";

@@ -13,6 +13,7 @@
 #include "vsss/app/policies.h"
 #include "vsss/app/text_file.h"
 #include "vsss/app/tournament.h"
+#include "vsss/app/version.h"
 
 namespace vsss::app {
 
@@ -138,10 +139,12 @@ void writeTournament(const std::string& dir, const TournamentSettings& s, const 
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
-  const Json manifest = {{"format", kManifestFormat},
-                         {"settings", settingsJson(s)},
-                         {"shard", {{"index", shard.index}, {"count", shard.count}}},
-                         {"games_here", games.size()}};
+  const Json manifest = {
+      {"format", kManifestFormat},
+      {"vsss", std::string(buildVersion())},  // the build that wrote it; not checked on resume
+      {"settings", settingsJson(s)},
+      {"shard", {{"index", shard.index}, {"count", shard.count}}},
+      {"games_here", games.size()}};
   writeTextFile(out / "tournament.json", manifest.dump(2) + "\n");
   std::string lines;
   for (const auto& g : games) lines += gameToJson(g) + "\n";

@@ -14,6 +14,7 @@
 #include "vsss/app/physics.h"
 #include "vsss/app/text_file.h"
 #include "vsss/app/tournament.h"
+#include "vsss/app/version.h"
 #include "vsss/sim/physics_profiles.h"
 
 #include "vsss/render/histogram.h"
@@ -101,6 +102,9 @@ std::string label(const TournamentSettings& s, int which) {
   return name + (which == 0 ? " (as --blue)" : " (as --yellow)");
 }
 
+// The complete command that plays these games again, into ./reproduced: a fixed name, so that a
+// merged tournament's report stays byte-identical to a single run's (tests/app/reproduce_check.sh
+// runs it).
 std::string commandLine(const TournamentSettings& s, const Shard& shard) {
   std::string c = "vsss tournament --blue " + s.first + " --yellow " + s.second + " --games " +
                   std::to_string(s.games) + " --seed " + std::to_string(s.seed);
@@ -109,7 +113,7 @@ std::string commandLine(const TournamentSettings& s, const Shard& shard) {
   if (s.heading_noise != 0.01) c += fmt(" --heading-noise %g", s.heading_noise);
   if (s.physics != "firasim") c += " --physics " + s.physics;
   if (shard.count > 1) c += fmt(" --shard %d/%d", shard.index, shard.count);
-  return c;
+  return c + " --out reproduced";
 }
 
 std::string meanSd(const Moments& m, const char* format = "%.2f") {
@@ -215,7 +219,7 @@ Document buildReport(const TournamentSettings& s, const Shard& shard, const Tour
       "All numbers are from " + a +
       "'s point of view, whatever colour it wears: the policies swap colours inside each pair "
       "of games and the starting sides alternate between pairs. Reproduce with `" +
-      commandLine(s, shard) + "`."});
+      commandLine(s, shard) + "` (vsss " + std::string(buildVersion()) + ")."});
   for (const PolicyInfo* info : {&s.first_info, &s.second_info}) {
     if (!info->spec.empty() && (!info->tree.empty() || !info->variant.empty())) {
       intro.blocks.push_back(Paragraph{describeInfo(*info) + "."});
@@ -524,6 +528,7 @@ Json summaryJson(const TournamentSettings& s, const Shard& shard, const Tourname
   }
   Json j = {
       {"format", "vsss-tournament-summary/1"},
+      {"vsss", std::string(buildVersion())},
       {"first", s.first},
       {"second", s.second},
       {"games", r.games},
@@ -627,7 +632,7 @@ void writePairingsReport(const std::string& dir, const std::vector<PairingResult
       "Each row is a complete tournament (its directory holds its games, report and plot), "
       "from the first policy's point of view; the pairings share the tournament seed, so game i "
       "of every pairing starts from the same seed, colours and sides. Reproduce with `" +
-      command + "`."});
+      command + "` (vsss " + std::string(buildVersion()) + ")."});
   std::set<std::string> described;
   for (const auto& p : pairings) {
     for (const PolicyInfo* info : {&p.settings.first_info, &p.settings.second_info}) {
@@ -686,7 +691,10 @@ void writePairingsReport(const std::string& dir, const std::vector<PairingResult
   d.sections.push_back(std::move(results));
 
   const std::filesystem::path out(dir);
-  const Json j = {{"format", "vsss-pairings/1"}, {"command", command}, {"pairings", rows}};
+  const Json j = {{"format", "vsss-pairings/1"},
+                  {"vsss", std::string(buildVersion())},
+                  {"command", command},
+                  {"pairings", rows}};
   writeTextFile(out / "pairings.json", j.dump(2) + "\n");
   writeTextFile(out / "report.md", markdown(d));
   writeTextFile(out / "report.html", html(d));

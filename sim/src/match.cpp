@@ -57,7 +57,8 @@ Match::Match(const MatchConfig& config, std::unique_ptr<TeamPolicy> blue,
   world_.place(config.start ? *config.start : kickoffLineup(config.field, config.first_left));
   for (auto& p : policies_) p->keepNotes(record_);
   recording_.info = {config.seed,          config.sim.dt,      policies_[0]->name(),
-                     policies_[1]->name(), config.description, describePhysics(config.sim)};
+                     policies_[1]->name(), config.description, describePhysics(config.sim),
+                     config.build};
   seen_.push_back(world_.state());
   apply(referee_.start(world_.state(), config.begin_with_kickoff));
   recordTick();

@@ -237,6 +237,7 @@ void Recording::save(const std::string& path) const {
   w.str(info.yellow_policy);
   w.str(info.description);
   w.str(info.physics);
+  w.str(info.build);
 
   w.u64(snapshots.size());
   for (const Snapshot& s : snapshots) {
@@ -278,9 +279,9 @@ Recording Recording::load(const std::string& path) {
     r.fail("not a vsss recording");
   }
   const std::uint32_t version = r.u32();
-  if (version != kVersion) {
-    r.fail("recording version " + std::to_string(version) + "; this build reads version " +
-           std::to_string(kVersion));
+  if (version < kOldestVersion || version > kVersion) {
+    r.fail("recording version " + std::to_string(version) + "; this build reads versions " +
+           std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
   }
   Recording rec;
   rec.info.seed = r.u64();
@@ -290,6 +291,7 @@ Recording Recording::load(const std::string& path) {
   rec.info.description = r.str();
   if (!(rec.info.dt > 0.0 && rec.info.dt <= 1.0)) r.fail("corrupt (dt is not in (0, 1] s)");
   rec.info.physics = r.str();
+  if (version >= 3) rec.info.build = r.str();
 
   // Bytes of the smallest snapshot, event and label change on disk.
   constexpr std::uint64_t kMinSnapshot = 8 + 8 + 32 + 6 * 65 + 9 + 12 + 6;

@@ -11,7 +11,7 @@ namespace {
 
 Recording sample() {
   Recording r;
-  r.info = {9, 1.0 / 60, "bt", "fsm", "a test"};
+  r.info = {9, 1.0 / 60, "bt", "fsm", "a test", "firasim 0123", "0.1.0 abc1234 Release"};
   for (int k = 0; k < 3; ++k) {
     Snapshot s;
     s.world.tick = k;
@@ -42,6 +42,34 @@ TEST_CASE("a recording saves and loads back equal") {
   CHECK(r.indexAt(1.5 / 60) == 1);
 }
 
+TEST_CASE(
+    "a recording names the build that wrote it, and version 2 files (without one) still load") {
+  Recording r = sample();
+  const std::string path = pathFor("rec_v2.rec");
+  r.save(path);
+  CHECK(Recording::load(path).info.build == "0.1.0 abc1234 Release");
+  // A version 2 file is a version 3 file without the build string (a u32 length and its bytes)
+  // after the physics string: the header is magic (8), version (4), seed (8), dt (8), 5 strings.
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::size_t at = 8 + 4 + 8 + 8;
+  for (const std::string* s :
+       {&r.info.blue_policy, &r.info.yellow_policy, &r.info.description, &r.info.physics}) {
+    at += 4 + s->size();
+  }
+  bytes.erase(at, 4 + r.info.build.size());
+  bytes[8] = 2;
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+  r.info.build.clear();
+  CHECK(Recording::load(path) == r);
+}
+
 TEST_CASE("loading refuses a missing file, another format, another version and truncation") {
   const std::string path = pathFor("rec_bad.rec");
   sample().save(path);
@@ -70,7 +98,7 @@ TEST_CASE("loading refuses a missing file, another format, another version and t
   std::string other_version = bytes;
   other_version[8] = 7;
   write(other_version);
-  CHECK(error() == path + ": recording version 7; this build reads version 2");
+  CHECK(error() == path + ": recording version 7; this build reads versions 2 to 3");
   write(bytes.substr(0, bytes.size() / 2));
   CHECK(error().find(path + ": truncated") == 0);
   write(bytes.substr(0, bytes.size() - 3));

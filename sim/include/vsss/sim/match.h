@@ -37,6 +37,7 @@ struct MatchConfig {
   bool begin_with_kickoff = true;
   bool record = false;
   std::string description;  // kept in the recording
+  std::string build;        // the program's version, kept in the recording (RecordingInfo::build)
 };
 
 struct PolicyCounters {

@@ -61,12 +61,14 @@ struct RecordingInfo {
   std::string yellow_policy;
   std::string description;
   std::string physics;  // the profile and its hash (describePhysics), since version 2
+  std::string build;    // the version of the program that wrote it, since version 3 (else empty)
   bool operator==(const RecordingInfo&) const = default;
 };
 
 class Recording {
  public:
-  static constexpr std::uint32_t kVersion = 2;  // 2: info.physics
+  static constexpr std::uint32_t kVersion = 3;        // 2: info.physics, 3: info.build
+  static constexpr std::uint32_t kOldestVersion = 2;  // still read
 
   RecordingInfo info;
   std::vector<Snapshot> snapshots;         // one per tick, in order
