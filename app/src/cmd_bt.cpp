@@ -1,6 +1,8 @@
 // vsss bt: load, check and run BehaviorTree.CPP v4 trees alone (docs/BT.md).
+#include <algorithm>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -76,6 +78,25 @@ std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
+}
+
+// The coach's leaves (registered by BtCoach::registerNodes, not the engine's built-ins) that the
+// tree uses and no --mock replaces, sorted.
+std::vector<std::string> unmockedCoachLeaves(const bt::Tree& tree,
+                                             const std::vector<std::string>& mocked) {
+  bt::Factory builtins, coach;
+  strategy::BtCoach::registerNodes(coach, nullptr);
+  std::set<std::string> leaves;
+  for (const bt::NodeManifest* m : coach.manifests()) {
+    if (builtins.manifest(m->id) == nullptr) leaves.insert(m->id);
+  }
+  std::set<std::string> unmocked;
+  for (const bt::TreeNode* n : tree.nodes()) {
+    if (leaves.count(n->id()) && std::find(mocked.begin(), mocked.end(), n->id()) == mocked.end()) {
+      unmocked.insert(n->id());
+    }
+  }
+  return {unmocked.begin(), unmocked.end()};
 }
 
 int validate(int argc, char** argv) {
@@ -154,6 +175,16 @@ int run(int argc, char** argv) {
     for (const bt::TreeNode* n : tree.nodes()) used = used || n->id() == id;
     if (!used) throw UsageError("--mock " + id + ": no node with ID '" + id + "' in the main tree");
   }
+  if (result.count("coach")) {
+    // The coach's blackboard as a game starts it; --set below overrides an entry.
+    strategy::BtCoach::seedBlackboard(tree.blackboard());
+    const std::vector<std::string> unmocked = unmockedCoachLeaves(tree, mocked);
+    if (!unmocked.empty()) {
+      std::cerr << "vsss bt run: note: the coach's leaves read a game, which bt run has none of; "
+                   "these fail if ticked unless mocked (--mock ID=STATUSES): "
+                << joined(unmocked) << "\n";
+    }
+  }
   for (const std::string& spec : all(result, "set")) {
     const auto [key, value] = bt::parseKeyValue(spec, "--set");
     bt::setFromText(tree.blackboard(), key, value);
@@ -163,7 +194,10 @@ int run(int argc, char** argv) {
   try {
     bt::runTraced(tree, ticks, dt, std::cout, *mode);
   } catch (const bt::TreeError& e) {
-    if (e.detail().find("has no implementation") == std::string::npos) throw;
+    if (e.detail().find("has no implementation") == std::string::npos &&
+        e.detail().find("needs a coach to be ticked") == std::string::npos) {
+      throw;
+    }
     throw UsageError(std::string(e.what()) + "; give it a --mock ID=STATUSES");
   }
   return kExitOk;

@@ -150,6 +150,13 @@ void BtCoach::registerNodes(bt::Factory& f, BtCoach* coach) {
        Role::Wingback, SwapKind::GoalkeeperWingback);
 }
 
+void BtCoach::seedBlackboard(bt::Blackboard& bb) {
+  bb.ref<TeamState>("team_state").set(TeamState::defending);
+  bb.ref<bool>("use_two_strikers_mode").set(false);
+  bb.ref<bool>("use_penalty_mode").set(false);
+  bb.ref<bool>("referee_pending").set(false);
+}
+
 BtCoach::BtCoach(const PredicateParams& p, const std::string& tree_file, const ExtraNodes& extra)
     : Coach(p) {
   registerNodes(factory_, this);
@@ -161,12 +168,9 @@ BtCoach::BtCoach(const PredicateParams& p, const std::string& tree_file, const E
   }
   tree_ = factory_.createMainTree();
   bt::Blackboard& bb = tree_.blackboard();
+  seedBlackboard(bb);
   team_state_ = bb.ref<TeamState>("team_state");
-  team_state_.set(TeamState::defending);
-  bb.ref<bool>("use_two_strikers_mode").set(false);
-  bb.ref<bool>("use_penalty_mode").set(false);
   referee_pending_ = bb.ref<bool>("referee_pending");
-  referee_pending_.set(false);
   last_results_.assign(tree_.nodes().size(), Status::Idle);
 }
 

@@ -41,6 +41,9 @@ class BtCoach : public Coach {
   // Registers the coach's leaf nodes (and the TeamState enum) on `factory`, bound to `coach`.
   // With coach == nullptr the nodes can be loaded and validated but not ticked.
   static void registerNodes(bt::Factory& factory, BtCoach* coach);
+  // The coach tree's blackboard before its first tick (docs/BT.md): team_state defending,
+  // use_two_strikers_mode and use_penalty_mode false, referee_pending false.
+  static void seedBlackboard(bt::Blackboard& bb);
   // The built-in coach tree's XML (strategy/trees/coach.xml, embedded at build time).
   static const char* builtinTreeXml();
 
