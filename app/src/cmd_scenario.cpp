@@ -6,17 +6,51 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 #include "vsss/app/cli.h"
 #include "vsss/app/input.h"
 #include "vsss/app/output_dir.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/plugin.h"
 #include "vsss/app/scenario.h"
 #include "vsss/app/scenario_report.h"
 #include "vsss/app/scenario_runner.h"
 
 namespace vsss::app {
+namespace {
+
+// The closing line of a run of several files: "47 passed, 1 failed (a.yaml), 1 bad file (b.yaml)".
+std::string summaryLine(const std::vector<ScenarioOutcome>& outcomes) {
+  int passed = 0;
+  std::vector<std::string> failed, bad;
+  for (const auto& o : outcomes) {
+    if (o.bad_file) {
+      bad.push_back(o.file);
+    } else if (o.passed) {
+      ++passed;
+    } else {
+      failed.push_back(o.file);
+    }
+  }
+  auto part = [](std::size_t n, const char* one, const char* many,
+                 const std::vector<std::string>& files) {
+    std::string text = std::to_string(n) + " " + (n == 1 ? one : many);
+    if (files.empty()) return text;
+    text += ":";
+    for (const auto& f : files) text += " " + f;
+    return text;
+  };
+  std::string line =
+      std::to_string(passed) + " passed, " + part(failed.size(), "failed", "failed", failed);
+  if (!bad.empty()) line += ", " + part(bad.size(), "bad file", "bad files", bad);
+  return line;
+}
+
+}  // namespace
+
 int runScenarioCommand(int argc, char** argv) {
   return guarded("scenario", [&] {
     cxxopts::Options options("vsss scenario", "Run scenario files and check their expectations");
@@ -30,8 +64,10 @@ int runScenarioCommand(int argc, char** argv) {
         "physics", "Physics instead of each file's: a profile (firasim, real-robot) or a YAML file",
         cxxopts::value<std::string>());
     options.parse_positional({"files"});
+    addPluginOption(options);
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
+    loadPlugins(args);
     if (!args.count("files")) throw UsageError("no scenario file given");
     std::optional<sim::SimConfig> physics;
     if (args.count("physics")) physics = loadPhysics(args["physics"].as<std::string>());
@@ -92,6 +128,7 @@ int runScenarioCommand(int argc, char** argv) {
       outcomes.push_back(o);
     }
     if (args.count("junit")) writeJunit(outcomes, args["junit"].as<std::string>());
+    if (outcomes.size() > 1) std::printf("%s\n", summaryLine(outcomes).c_str());
     return bad ? kExitBadInput : failed ? kExitCheckFailed : kExitOk;
   });
 }

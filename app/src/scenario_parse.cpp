@@ -13,8 +13,11 @@
 #include "vsss/app/physics.h"
 #include "vsss/app/policies.h"
 #include "vsss/app/scenario.h"
+#include "vsss/bt/suggest.h"
 #include "vsss/sim/state_limits.h"
 #include "vsss/sim/world.h"
+#include "vsss/strategy/coach_state.h"
+#include "vsss/strategy/roles_spec.h"
 
 namespace vsss::app {
 namespace {
@@ -51,7 +54,8 @@ class Reader {
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string list;
         for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(kv.first, "unknown key '" + key + "' in " + what + " (known: " + list + ")");
+        fail(kv.first, "unknown key '" + key + "' in " + what + bt::didYouMean(key, allowed) +
+                           " (known: " + list + ")");
       }
     }
   }
@@ -255,7 +259,7 @@ TeamSetup readTeam(const Reader& r, const YAML::Node& n, const std::string& dir)
 }
 
 void readStart(const Reader& r, const YAML::Node& n, Scenario& s) {
-  r.keys(n, "start", {"ball", "blue", "yellow", "roles"});
+  r.keys(n, "start", {"ball", "blue", "yellow", "roles", "team_state"});
   sim::Placement p = sim::kickoffLineup(sim::FieldModel{}, s.left_team);
   if (n["ball"]) p.ball = r.ball(n["ball"]);
   for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
@@ -284,7 +288,38 @@ void readStart(const Reader& r, const YAML::Node& n, Scenario& s) {
       }
       strategy::RoleAssignment a{};
       for (int i = 0; i < 3; ++i) a[i] = r.role(kv.second[i]);
+      const auto* group = strategy::RolesSpec::builtin().groupOf(a);
+      if (!group) {
+        r.fail(kv.second, "starting roles " + strategy::describe(a) +
+                              " are not a valid composition (docs/TEAM.md)");
+      }
       team.roles = a;
+    }
+  }
+  // The coach's team state (its blackboard's team_state for bt, its state for fsm): attacking
+  // or defending; with starting roles it must agree with their group.
+  if (const YAML::Node states = n["team_state"]) {
+    r.keys(states, "start team_state", {"blue", "yellow"});
+    for (const auto& kv : states) {
+      const sim::Team t = r.team(kv.first);
+      TeamSetup& team = s.teams[sim::index(t)];
+      if (!isCoachedPolicy(team.policy)) r.fail(kv.first, "a team state needs a bt or fsm team");
+      const std::string state = r.text(kv.second, "a team state");
+      if (state != "attacking" && state != "defending") {
+        r.fail(kv.second,
+               "unknown team state '" + state + "' (attacking, defending)" +
+                   bt::didYouMean(state, std::vector<std::string>{"attacking", "defending"}));
+      }
+      team.attacking = state == "attacking";
+      // Without start.roles the coach keeps its own first roles (CoachState: the defense group).
+      const strategy::RoleAssignment roles = team.roles.value_or(strategy::CoachState{}.roles);
+      const bool attack_roles = strategy::RolesSpec::builtin().groupOf(roles)->name == "attack";
+      if (attack_roles != *team.attacking) {
+        r.fail(kv.second, "team state " + state + " contradicts the " +
+                              (team.roles ? "starting roles " : "coach's first roles ") +
+                              strategy::describe(roles) + " (the " +
+                              (attack_roles ? "attack" : "defense") + " group; set start.roles)");
+      }
     }
   }
 }
@@ -354,6 +389,21 @@ Condition readCondition(const Reader& r, const YAML::Node& n, const std::string&
     }
     conditions.push_back(key);
   }
+  static const std::vector<std::string> event_kinds = {"goal", "foul"};
+  static const std::vector<std::string> state_kinds = {"roles", "team_state", "blackboard",
+                                                       "ball_in", "robot_in"};
+  static const std::vector<std::string> invariant_kinds = {
+      "valid_roles", "inside_field", "max_role_changes_per_second", "still_during_stop"};
+  // A key that is no condition at all is a typo (e.g. "witihn"): name it, with the closest key.
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    std::vector<std::string> known = {"within"};
+    for (const auto* l : {&event_kinds, &state_kinds, &invariant_kinds})
+      known.insert(known.end(), l->begin(), l->end());
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      r.fail(kv.first, "unknown key '" + key + "' in an expectation" + bt::didYouMean(key, known));
+    }
+  }
   if (conditions.size() != 1) r.fail(n, "an expectation needs exactly one condition");
   if (eventually && !n["within"]) c.within = s.time_limit;
   const std::string kind = conditions.front();
@@ -367,11 +417,6 @@ Condition readCondition(const Reader& r, const YAML::Node& n, const std::string&
     return t;
   };
 
-  static const std::vector<std::string> event_kinds = {"goal", "foul"};
-  static const std::vector<std::string> state_kinds = {"roles", "team_state", "blackboard",
-                                                       "ball_in", "robot_in"};
-  static const std::vector<std::string> invariant_kinds = {
-      "valid_roles", "inside_field", "max_role_changes_per_second", "still_during_stop"};
   auto listed = [&](const std::vector<std::string>& l) {
     return std::find(l.begin(), l.end(), kind) != l.end();
   };

@@ -294,14 +294,17 @@ ScenarioResult runScenario(const Scenario& s, const RunOptions& options) {
   config.description = s.name + " (" + s.file + ")";
   sim::Match m(config, policyFor(s.team(sim::Team::Blue)), policyFor(s.team(sim::Team::Yellow)));
   for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
-    if (!s.team(t).roles) continue;
+    const TeamSetup& setup = s.team(t);
+    if (!setup.roles && !setup.attacking) continue;
     auto& team = dynamic_cast<strategy::CoachedTeam&>(m.policy(t));
-    const auto* group = strategy::RolesSpec::builtin().groupOf(*s.team(t).roles);
+    const strategy::RoleAssignment roles = setup.roles.value_or(team.coach().roles());
+    const auto* group = strategy::RolesSpec::builtin().groupOf(roles);
     if (!group) {
-      throw ScenarioError(s.file + ": starting roles " + strategy::describe(*s.team(t).roles) +
+      throw ScenarioError(s.file + ": starting roles " + strategy::describe(roles) +
                           " are not a valid composition");
     }
-    team.coach().forceRoles(*s.team(t).roles, group->name == "attack");
+    // The team state as given (start.team_state), else the one the roles' group implies.
+    team.coach().forceRoles(roles, setup.attacking.value_or(group->name == "attack"));
   }
 
   ScenarioResult out;

@@ -1,7 +1,10 @@
 name: bt_swap_striker_assistant
 description: >
   Attacking; the ball rolls to the Assistant's side, far from the Striker: the Attack Swapper
-  swaps them (and not back within the 0.5 s dwell).
+  swaps them (and not back within the 0.5 s dwell). The game starts in GAME_ON with the roles
+  and team state given (no kickoff: the initializer's starting roles never run), and the team
+  stays attacking throughout, so the swap is the Attack Swapper's, not an initial assignment or
+  a trip through defense.
 seed: 8
 time_limit: 3
 teams:
@@ -19,6 +22,8 @@ start:
     - [0.50, 0.55, 0]
   roles:
     blue: [Goalkeeper, Striker, Assistant]
+  team_state:
+    blue: attacking
 expect:
   eventually:
     - roles: {team: blue, set: [Goalkeeper, Striker, Assistant]}
@@ -29,4 +34,5 @@ expect:
       within: 0.5
   always:
     - valid_roles: blue
+    - team_state: {team: blue, is: attacking}
     - max_role_changes_per_second: {team: blue, at_most: 2}

@@ -15,6 +15,7 @@ vsss_library(vsss_bt
     src/ports.cpp
     src/script.cpp
     src/status.cpp
+    src/suggest.cpp
     src/testing.cpp
     src/tree.cpp
     src/tree_builder.cpp

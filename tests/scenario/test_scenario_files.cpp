@@ -68,6 +68,20 @@ TEST_CASE("malformed scenario files are refused with the file, line, column and 
       {"noise_absurd.yaml", ":7:16: position_sd must be in [0, 0.1] m"},
       {"tree_device.yaml", ":4:28: the tree file /dev/zero: not a regular file (a device)"},
       {"event_at_absurd.yaml", ":7:10: at (s) must be in [0, 1200] s"},
+      // A typo is named as one, with the closest key (it once read "an expectation needs exactly
+      // one condition").
+      {"within_typo.yaml",
+       ":8:20: unknown key 'witihn' in an expectation (did you mean 'within'?)"},
+      // start.team_state: attacking or defending, for a coached team, agreeing with the roles.
+      {"team_state_contradicts_roles.yaml",
+       ":8:22: team state attacking contradicts the starting roles [Goalkeeper, Fullback, "
+       "Wingback] (the defense group; set start.roles)"},
+      {"team_state_typo.yaml",
+       ":8:22: unknown team state 'atacking' (attacking, defending) (did you mean 'attacking'?)"},
+      {"team_state_for_idle.yaml", ":7:16: a team state needs a bt or fsm team"},
+      {"start_key_typo.yaml",
+       ":7:3: unknown key 'bal' in start (did you mean 'ball'?) (known: ball, blue, yellow, "
+       "roles, team_state)"},
   };
   for (const auto& [file, message] : cases) {
     INFO(file);
@@ -104,6 +118,22 @@ TEST_CASE("the CLI exits 2 for a malformed file and 1 for a failing scenario") {
   CHECK(exitCode("tests/scenario/failing/idle_never_scores.yaml") == 1);
   CHECK(exitCode("scenarios/bt/kickoff_for.yaml") == 0);
   CHECK(exitCode("--bogus scenarios/bt/kickoff_for.yaml") == 2);
+}
+
+TEST_CASE("a run of several files ends with one line counting passes, failures and bad files") {
+  const std::string vsss = std::string(VSSS_BINARY_DIR) + "/app/vsss";
+  const std::string out = std::string(VSSS_BINARY_DIR) + "/scenario_summary.txt";
+  const std::string failing = "tests/scenario/failing/idle_never_scores.yaml";
+  const std::string bad = malformed("unknown_key.yaml");
+  const int status = std::system(("cd " + std::string(VSSS_SOURCE_DIR) + " && " + vsss +
+                                  " scenario scenarios/bt/kickoff_for.yaml " + failing + " " + bad +
+                                  " > " + out + " 2> /dev/null")
+                                     .c_str());
+  CHECK(WEXITSTATUS(status) == 2);
+  std::ifstream in(out);
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  CHECK(last == "1 passed, 1 failed: " + failing + ", 1 bad file: " + bad);
 }
 
 TEST_CASE("a scenario runs with the seed given on the command line, and replays with it") {

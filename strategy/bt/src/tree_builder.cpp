@@ -6,6 +6,7 @@
 #include "builtins.h"
 #include "factory_data.h"
 #include "tree_data.h"
+#include "vsss/bt/suggest.h"
 
 namespace vsss::bt::detail {
 
@@ -75,36 +76,12 @@ std::string joined(const std::vector<std::string>& names) {
   return out.empty() ? "none" : out;
 }
 
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + cost});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
+// The closest registered name to `id` (the keys of `known`), as a "did you mean" hint.
 template <class Map>
 std::string suggestion(std::string_view id, const Map& known) {
-  if (id.size() > 64) return {};
-  std::string best;
-  std::size_t best_distance = 3;  // suggest only close names
-  for (const auto& [name, value] : known) {
-    if (name.size() > 64) continue;
-    const std::size_t d = editDistance(id, name);
-    if (d < best_distance) {
-      best_distance = d;
-      best = name;
-    }
-  }
-  return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
+  std::vector<std::string_view> names;
+  for (const auto& entry : known) names.push_back(entry.first);
+  return didYouMean(id, names);
 }
 
 std::string childrenExpectation(const NodeManifest& m) {

@@ -80,6 +80,9 @@ struct TeamSetup {
   std::string tree;    // bt only: a tree file instead of the built-in one (path as resolved)
   std::vector<sim::ScriptRow> script;             // scripted only
   std::optional<strategy::RoleAssignment> roles;  // bt/fsm: starting roles
+  // bt/fsm: the coach's team state at the start (true: attacking). Unset: from the starting
+  // roles' group (attack or defense), or the coach's own start without roles.
+  std::optional<bool> attacking;
 };
 
 struct Scenario {
