@@ -1,16 +1,21 @@
 // vsss calibrate: replays FIRASim traces in our world and prints, per trace, the RMS position
 // errors and the figures of its kind side by side with FIRASim's; --fit fits the free physics
-// parameters to all traces at once and prints them as a profile file.
+// parameters to all traces at once and prints them, --write-profile FILE writes them as a
+// physics file.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
 #include "vsss/app/calibration.h"
 #include "vsss/app/cli.h"
+#include "vsss/app/output_dir.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/version.h"
 #include "vsss/sim/physics_profiles.h"
 
 namespace vsss::app {
@@ -78,6 +83,9 @@ int runCalibrate(int argc, char** argv) {
     options.add_options()("physics", kPhysicsHelp,
                           cxxopts::value<std::string>()->default_value("firasim"))(
         "fit", "Fit the free parameters to all traces at once and print them")(
+        "write-profile",
+        "With --fit: write the fitted physics as a profile file (YAML) named after FILE's stem",
+        cxxopts::value<std::string>())(
         "free", "Comma-separated SimConfig keys to fit (default: the calibration's free set)",
         cxxopts::value<std::string>())("iterations", "Most Levenberg-Marquardt iterations of --fit",
                                        cxxopts::value<int>()->default_value("30"))(
@@ -91,6 +99,13 @@ int runCalibrate(int argc, char** argv) {
     if (!args.count("traces")) throw UsageError("give at least one TRACE.csv");
     const int iterations = args["iterations"].as<int>();
     if (iterations < 1) throw UsageError("--iterations must be >= 1");
+
+    // Checked before the fit (minutes): the file can be written, and only with --fit.
+    std::optional<OutputFile> profile_file;
+    if (args.count("write-profile")) {
+      if (!args.count("fit")) throw UsageError("--write-profile needs --fit");
+      profile_file.emplace(args["write-profile"].as<std::string>(), "--write-profile");
+    }
 
     sim::SimConfig physics = loadPhysics(args["physics"].as<std::string>());
     std::vector<Trace> traces;
@@ -114,8 +129,29 @@ int runCalibrate(int argc, char** argv) {
         std::printf("#   %-30s %12.6g -> %12.6g %s\n", k.c_str(), f->get(physics),
                     f->get(fit.fitted), f->unit.c_str());
       }
-      sim::SimConfig fitted = fit.fitted;
-      std::printf("%s", physicsOverlay(fitted, physics).c_str());
+      // The fitted world is not the profile it started from: it gets its own name (the file's
+      // stem, or "<start>+fit"), so the comparison below and any game on it say which it is. It
+      // is read back from its profile text, so the world compared below is exactly the file's
+      // (the text keeps 6 significant digits).
+      const std::string path =
+          profile_file ? args["write-profile"].as<std::string>() : std::string("<the fit>");
+      const std::string name =
+          profile_file ? std::filesystem::path(path).stem().string() : physics.profile + "+fit";
+      const std::string profile = "name: " + name + "\n" + physicsOverlay(fit.fitted, physics);
+      const sim::SimConfig fitted = parsePhysics(profile, path);
+      if (profile_file) {
+        std::ofstream out(profile_file->temporary());
+        out << "# vsss calibrate --fit (vsss " << buildVersion() << "): " << traces.size()
+            << " traces, cost " << fit.cost_before << " -> " << fit.cost_after << "\n"
+            << profile;
+        out.close();
+        if (!out) throw std::runtime_error(path + ": writing the profile failed");
+        profile_file->commit();
+        std::printf("# profile '%s' written to %s (use it with --physics %s)\n", name.c_str(),
+                    path.c_str(), path.c_str());
+      } else {
+        std::printf("# --write-profile FILE writes the fitted profile as a physics file\n");
+      }
       physics = fitted;
       std::printf("\n");
     }
