@@ -23,6 +23,7 @@ vsss_library(vsss_app
     src/match_report.cpp
     src/output_dir.cpp
     src/physics_file.cpp
+    src/plugin.cpp
     src/policies.cpp
     src/scenario_model.cpp
     src/scenario_parse.cpp
@@ -35,7 +36,8 @@ vsss_library(vsss_app
     src/tournament_report.cpp
     src/tournament_summary.cpp
   PUBLIC_LIBS vsss_sim vsss_strategy vsss_render cxxopts::cxxopts
-  PRIVATE_LIBS yaml-cpp Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE_LIBS yaml-cpp Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads
+               ${CMAKE_DL_LIBS})
 add_dependencies(vsss_app vsss_version_file)
 
 # The subcommands, one file each (app/src/commands.h), as a library: the vsss binary and the tests
@@ -59,6 +61,8 @@ vsss_target_defaults(vsss_commands)
 
 add_executable(vsss src/main.cpp)
 target_link_libraries(vsss PRIVATE vsss_commands)
+# Plugins (--plugin, docs/EXTENDING.md) call the project's functions in this executable.
+set_target_properties(vsss PROPERTIES ENABLE_EXPORTS ON)
 vsss_target_defaults(vsss)
 
 if(VSSS_FUZZ)

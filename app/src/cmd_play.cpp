@@ -8,6 +8,7 @@
 #include "vsss/app/cli.h"
 #include "vsss/app/input.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/plugin.h"
 #include "vsss/app/policies.h"
 #include "vsss/net/client.h"
 
@@ -37,8 +38,10 @@ int runPlay(int argc, char** argv) {
         "physics",
         "The served world's physics, for the team's robot model: " + std::string(kPhysicsHelp),
         cxxopts::value<std::string>()->default_value("firasim"));
+    addPluginOption(options);
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
+    loadPlugins(args);
     if (!args.count("team") || !args.count("policy")) {
       throw UsageError("--team and --policy are required");
     }

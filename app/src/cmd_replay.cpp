@@ -8,6 +8,7 @@
 #include "vsss/app/input.h"
 #include "vsss/app/output_dir.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/plugin.h"
 #include "vsss/app/scenario.h"
 #include "vsss/app/scenario_runner.h"
 
@@ -28,8 +29,10 @@ int runReplay(int argc, char** argv) {
         "physics", "Physics instead of the file's: a profile (firasim, real-robot) or a YAML file",
         cxxopts::value<std::string>());
     options.parse_positional({"file"});
+    addPluginOption(options);
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
+    loadPlugins(args);
     if (!args.count("file")) throw UsageError("no scenario file given");
     if (!args.count("out")) throw UsageError("--out DIR is required");
     Scenario s = loadScenario(args["file"].as<std::string>());

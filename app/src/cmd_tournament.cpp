@@ -18,6 +18,7 @@
 #include "vsss/app/input.h"
 #include "vsss/app/output_dir.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/plugin.h"
 #include "vsss/app/policies.h"
 #include "vsss/app/stats.h"
 #include "vsss/app/tournament.h"
@@ -313,8 +314,10 @@ int runTournament(int argc, char** argv) {
         "heading-noise", "Gaussian vision noise on headings, rad, in [0, pi]",
         cxxopts::value<std::string>()->default_value("0.01"))(
         "physics", kPhysicsHelp, cxxopts::value<std::string>()->default_value("firasim"));
+    addPluginOption(options);
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
+    loadPlugins(args);
     for (const char* required : {"blue", "yellow", "out"}) {
       if (!args.count(required)) throw UsageError(std::string("--") + required + " is required");
     }

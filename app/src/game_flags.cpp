@@ -3,6 +3,7 @@
 #include "vsss/app/cli.h"
 #include "vsss/app/input.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/plugin.h"
 #include "vsss/app/version.h"
 
 namespace vsss::app {
@@ -21,12 +22,14 @@ void addGameOptions(cxxopts::Options& options, const std::string& blue_help,
                                       text()->default_value("0.01"))(
       "latency", "Vision latency in ticks, 0..60", text()->default_value("0"))(
       "physics", kPhysicsHelp, text()->default_value("firasim"));
+  addPluginOption(options);
 }
 
 GameFlags readGameFlags(const cxxopts::ParseResult& args, const std::string& command) {
   if (!args.count("blue") || !args.count("yellow")) {
     throw UsageError("--blue and --yellow are required");
   }
+  loadPlugins(args);  // before the policies are named: a plugin may register them
   GameFlags f;
   f.blue = args["blue"].as<std::string>();
   f.yellow = args["yellow"].as<std::string>();

@@ -11,7 +11,7 @@
 namespace vsss::app {
 
 // Declares --blue and --yellow (with the given help texts), --seed, --duration, --overtime,
-// --record, --vision-noise, --heading-noise, --latency and --physics.
+// --record, --vision-noise, --heading-noise, --latency, --physics and --plugin.
 void addGameOptions(cxxopts::Options& options, const std::string& blue_help,
                     const std::string& yellow_help);
 

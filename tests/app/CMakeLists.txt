@@ -75,6 +75,20 @@ input_test("bt run --ticks 1e9" 2 "--ticks '1e9' is not a decimal whole number"
            bt run tests/bt/data/cli/sequence.xml --ticks 1e9)
 input_test("merge refuses a directory without a manifest" 2 "tournament.json: no such file"
            merge @TMP@ --out @TMP@/m)
+# bt run --coach: the coach's blackboard is seeded (the tree ticks past referee_pending and
+# team_state), the leaves that read a game are named up front, and one that gets ticked unmocked
+# says to mock it.
+input_test("bt run --coach names the coach's leaves that need a --mock" 0
+           "unless mocked (--mock ID=STATUSES): ChangeFromTwoStrikersToOneStriker, "
+           bt run --coach strategy/trees/coach.xml --ticks 2 --mock ShouldContinueDefending=S
+           --mock SwapFullbackAndWingback=F --mock SwapGoalkeeperAndWingback=S)
+input_test("bt run --coach: an unmocked coach leaf that is ticked asks for a --mock" 2
+           "ShouldContinueDefending): this node needs a coach to be ticked; give it a --mock"
+           bt run --coach strategy/trees/coach.xml --ticks 1)
+# A typo in a scenario key is named with the closest known key.
+input_test("a scenario key typo gets a did-you-mean" 2
+           "unknown key 'witihn' in an expectation (did you mean 'within'?)"
+           scenario ${bad}/within_typo.yaml)
 
 set(outputs_check ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs_check.sh)
 foreach(case tournament-refuses-another-run tournament-interrupt-resumes merge-refuses-another-run
@@ -93,3 +107,23 @@ foreach(trace IN LISTS firasim_traces)
   add_test(NAME "calibrate: ${name}" COMMAND vsss calibrate --physics firasim ${trace})
   set_tests_properties("calibrate: ${name}" PROPERTIES LABELS "calibrate")
 endforeach()
+
+# calibrate --fit --write-profile FILE: the fitted profile is a file with its own name.
+add_test(NAME "calibrate: --fit --write-profile writes a named profile that loads"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_profile_check.sh $<TARGET_FILE:vsss>)
+set_tests_properties("calibrate: --fit --write-profile writes a named profile that loads"
+                     PROPERTIES LABELS calibrate)
+
+# vsss --version in every output, and a report's "Reproduce with" command run as printed.
+add_test(NAME "app: version in every output; the report's reproduce command replays the games"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_check.sh $<TARGET_FILE:vsss>)
+set_tests_properties("app: version in every output; the report's reproduce command replays the games"
+                     PROPERTIES LABELS app)
+
+# Plugins: a game with a BT leaf and a policy from examples/plugin, loaded with --plugin.
+add_test(NAME "app: a game with a node and a policy from the example plugin"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin_check.sh $<TARGET_FILE:vsss>
+                 $<TARGET_FILE:vsss_example_plugin>)
+set_tests_properties("app: a game with a node and a policy from the example plugin"
+                     PROPERTIES LABELS app)
+add_dependencies(test_app vsss_example_plugin)
