@@ -11,7 +11,8 @@ game="match --blue bt:examples/plugin/coach_with_plugin.xml --yellow spinner --d
 # shellcheck disable=SC2086
 "$vsss" $game >"$tmp/out" 2>&1
 [ $? -eq 2 ] || fail "without --plugin the game was not refused:"
-grep -qF "unknown policy 'spinner'" "$tmp/out" || fail "no message naming the policy:"
+grep -qF "node ID 'BallInTheirThird' is declared in <TreeNodesModel> but not registered" "$tmp/out" ||
+  fail "no message naming the plugin's node:"
 
 # shellcheck disable=SC2086
 "$vsss" $game --plugin "$plugin" --record "$tmp/game.rec" >"$tmp/out" 2>&1 ||
@@ -24,7 +25,10 @@ grep -qaE "BallInTheirThird: [A-Z]+ -> FAILURE" "$tmp/game.rec" || fail "the lea
 "$vsss" match --blue bt --yellow idle --duration 1 --plugin /nonexistent/lib.so >"$tmp/out" 2>&1
 [ $? -eq 2 ] && grep -qF -- "--plugin /nonexistent/lib.so: " "$tmp/out" ||
   fail "a missing plugin is not a usage error naming it:"
-"$vsss" match --blue bt --yellow idle --duration 1 --plugin "$vsss" >"$tmp/out" 2>&1
-[ $? -eq 2 ] && grep -qF "no entry point vsss_plugin_register" "$tmp/out" ||
-  fail "a library without the entry point is not refused:"
+libm=$(ldconfig -p | awk '/libm\.so\.6 /{print $NF; exit}')  # a library, but no plugin
+if [ -n "$libm" ]; then
+  "$vsss" match --blue bt --yellow idle --duration 1 --plugin "$libm" >"$tmp/out" 2>&1
+  [ $? -eq 2 ] && grep -qF "no entry point vsss_plugin_register" "$tmp/out" ||
+    fail "a library without the entry point is not refused:"
+fi
 exit 0
