@@ -72,6 +72,14 @@ int runScenarioCommand(int argc, char** argv) {
     std::optional<sim::SimConfig> physics;
     if (args.count("physics")) physics = loadPhysics(args["physics"].as<std::string>());
 
+    // --junit FILE: its folder is made (as --report's is) and the file checked before any run.
+    std::optional<OutputFile> junit;
+    if (args.count("junit")) {
+      const std::filesystem::path path = args["junit"].as<std::string>();
+      std::error_code ec;
+      if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+      junit.emplace(path.string(), "--junit");
+    }
     std::optional<std::uint64_t> seed;
     if (args.count("seed")) seed = flagSeed(args, "seed");
     std::vector<std::string> report_folders;  // used in this run: each report gets its own
@@ -127,7 +135,10 @@ int runScenarioCommand(int argc, char** argv) {
       }
       outcomes.push_back(o);
     }
-    if (args.count("junit")) writeJunit(outcomes, args["junit"].as<std::string>());
+    if (junit) {
+      writeJunit(outcomes, junit->temporary());
+      junit->commit();
+    }
     if (outcomes.size() > 1) std::printf("%s\n", summaryLine(outcomes).c_str());
     return bad ? kExitBadInput : failed ? kExitCheckFailed : kExitOk;
   });

@@ -85,6 +85,10 @@ input_test("bt run --coach names the coach's leaves that need a --mock" 0
 input_test("bt run --coach: an unmocked coach leaf that is ticked asks for a --mock" 2
            "ShouldContinueDefending): this node needs a coach to be ticked; give it a --mock"
            bt run --coach strategy/trees/coach.xml --ticks 1)
+# --junit: its folder is made; an impossible path is refused before any scenario runs.
+input_test("scenario --junit is checked before the runs" 2
+           "--junit /dev/null/junit.xml: cannot create a file there"
+           scenario scenarios/bt/kickoff_for.yaml --junit /dev/null/junit.xml)
 # A typo in a scenario key is named with the closest known key.
 input_test("a scenario key typo gets a did-you-mean" 2
            "unknown key 'witihn' in an expectation (did you mean 'within'?)"
