@@ -1,10 +1,10 @@
 name: bt_swap_striker_assistant
 description: >
-  Attacking; the ball rolls to the Assistant's side, far from the Striker: the Attack Swapper
-  swaps them (and not back within the 0.5 s dwell). The game starts in GAME_ON with the roles
-  and team state given (no kickoff: the initializer's starting roles never run), and the team
-  stays attacking throughout, so the swap is the Attack Swapper's, not an initial assignment or
-  a trip through defense.
+  Attacking; the ball lies on the Assistant's side, far from the Striker: the Attack Swapper
+  swaps them at the first tick. The game starts in GAME_ON with the roles and team state given
+  (no kickoff: the initializer's starting roles never run) and the team stays attacking, so the
+  swap is the Attack Swapper's, not an initial assignment or a trip through defense. (The run
+  ends once the swap is seen, so the 0.5 s dwell is not tested here.)
 seed: 8
 time_limit: 3
 teams:
