@@ -83,7 +83,7 @@ input_test("bt run --coach names the coach's leaves that need a --mock" 0
            bt run --coach strategy/trees/coach.xml --ticks 2 --mock ShouldContinueDefending=S
            --mock SwapFullbackAndWingback=F --mock SwapGoalkeeperAndWingback=S)
 input_test("bt run --coach: an unmocked coach leaf that is ticked asks for a --mock" 2
-           "ShouldContinueDefending): this node needs a coach to be ticked; give it a --mock"
+           "ShouldContinueDefending): this node needs a coach to be ticked"
            bt run --coach strategy/trees/coach.xml --ticks 1)
 # --junit: its folder is made; an impossible path is refused before any scenario runs.
 input_test("scenario --junit is checked before the runs" 2

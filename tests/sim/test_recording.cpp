@@ -153,7 +153,8 @@ TEST_CASE(
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
   const std::size_t count_at = 8 + 4 + 8 + 8 + (4 + 2) + (4 + 3) + (4 + 6) +
-                               (4 + sample().info.physics.size());  // after the info
+                               (4 + sample().info.physics.size()) +
+                               (4 + sample().info.build.size());  // after the info
   REQUIRE(bytes[count_at] == 3);
   bytes[count_at + 3] = 0x01;  // 2^24 + 3 snapshots: gigabytes if believed
   {
