@@ -63,13 +63,17 @@ foreach(file IN LISTS scenario_files)
 endforeach()
 
 # Every command shown in README.md and docs/*.md runs as shown (tests/docs/not_run.txt lists the
-# few it does not run, with the reason), in document order in a scratch folder.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME "docs: every command shown in README.md and docs/ runs as shown"
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py
-                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:vsss>)
-set_tests_properties("docs: every command shown in README.md and docs/ runs as shown"
-                     PROPERTIES LABELS docs TIMEOUT 1500)
+# few it does not run, with the reason), in document order in a scratch folder. Not in the
+# sanitizer build: the same commands, minutes longer there, and the other tests already run
+# each code path under the sanitizers. COST: the longest test starts first under ctest -j.
+if(NOT VSSS_SANITIZE)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME "docs: every command shown in README.md and docs/ runs as shown"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:vsss>)
+  set_tests_properties("docs: every command shown in README.md and docs/ runs as shown"
+                       PROPERTIES LABELS docs TIMEOUT 1500 COST 1000)
+endif()
 
 # The shipped coach tree loads and checks with the coach's node models.
 add_test(NAME "strategy: the coach tree validates"
