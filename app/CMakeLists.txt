@@ -1,33 +1,47 @@
 add_subdirectory(net)  # vsss_net: the league's protocols over UDP (docs/NETWORK.md)
 
+# The build's version (app/io/include/vsss/app/version.h): `git describe` is rerun at every build and
+# the generated file rewritten only when it changes.
+set(version_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(vsss_version_file
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${version_cpp}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${version_cpp}
+  COMMENT "vsss version from git describe")
+
 # app/ in rooms, one library per feature, each with its headers (<room>/include/vsss/app/) and
 # sources (<room>/src/); a room links only the rooms below it (docs/ARCHITECTURE.md):
 #   io <- report, teams <- scenario, tournament, calibration <- cli (the vsss binary)
 function(vsss_app_room name dir)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;GENERATED;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   list(TRANSFORM ARG_SOURCES PREPEND ${dir}/src/)
-  add_library(${name} STATIC ${ARG_SOURCES})
+  add_library(${name} STATIC ${ARG_SOURCES} ${ARG_GENERATED})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/include)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
   vsss_target_defaults(${name})
 endfunction()
 
 # Input and output rules shared by every room: strict numbers and bounded files, staged outputs,
-# physics profiles, exit codes and the error guard.
+# physics profiles, exit codes and the error guard, the build's version.
 vsss_app_room(vsss_app_io io
   SOURCES cli.cpp input.cpp output_dir.cpp physics_file.cpp text_file.cpp
+  GENERATED ${version_cpp}
   PUBLIC_LIBS vsss_sim cxxopts::cxxopts
   PRIVATE_LIBS yaml-cpp)
+add_dependencies(vsss_app_io vsss_version_file)
 
 # What people read: HTML helpers, PNG frame windows and contact sheets, match summaries.
 vsss_app_room(vsss_app_report report
   SOURCES frames.cpp html.cpp match_report.cpp
   PUBLIC_LIBS vsss_app_io vsss_render)
 
-# Team policies by spec: the one place that knows every policy in the house.
+# Team policies by spec: the one place that knows every policy in the house, and the plugins
+# (--plugin LIB.so) that add to it.
 vsss_app_room(vsss_app_teams teams
-  SOURCES policies.cpp
-  PUBLIC_LIBS vsss_app_io vsss_strategy)
+  SOURCES plugin.cpp policies.cpp
+  PUBLIC_LIBS vsss_app_io vsss_strategy
+  PRIVATE_LIBS ${CMAKE_DL_LIBS})
 
 # Scenario files: parser, runner, failure reports.
 vsss_app_room(vsss_app_scenario scenario
@@ -76,6 +90,8 @@ vsss_target_defaults(vsss_commands)
 
 add_executable(vsss cli/main.cpp)
 target_link_libraries(vsss PRIVATE vsss_commands)
+# Plugins (--plugin, docs/EXTENDING.md) call the project's functions in this executable.
+set_target_properties(vsss PROPERTIES ENABLE_EXPORTS ON)
 vsss_target_defaults(vsss)
 
 if(VSSS_FUZZ)

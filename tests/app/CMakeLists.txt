@@ -114,6 +114,24 @@ input_test("bt validate without --coach accepts a declared-only node" 0 -
            bt validate tests/bt/data/cli/declared_only.xml)
 input_test("merge refuses a directory without a manifest" 2 "tournament.json: no such file"
            merge @TMP@ --out @TMP@/m)
+# bt run --coach: the coach's blackboard is seeded (the tree ticks past referee_pending and
+# team_state), the leaves that read a game are named up front, and one that gets ticked unmocked
+# says to mock it.
+input_test("bt run --coach names the coach's leaves that need a --mock" 0
+           "unless mocked (--mock ID=STATUSES): ChangeFromTwoStrikersToOneStriker, "
+           bt run --coach strategy/trees/coach.xml --ticks 2 --mock ShouldContinueDefending=S
+           --mock SwapFullbackAndWingback=F --mock SwapGoalkeeperAndWingback=S)
+input_test("bt run --coach: an unmocked coach leaf that is ticked asks for a --mock" 2
+           "ShouldContinueDefending): this node needs a coach to be ticked"
+           bt run --coach strategy/trees/coach.xml --ticks 1)
+# --junit: its folder is made; an impossible path is refused before any scenario runs.
+input_test("scenario --junit is checked before the runs" 2
+           "--junit /dev/null/junit.xml: cannot create a file there"
+           scenario scenarios/bt/kickoff_for.yaml --junit /dev/null/junit.xml)
+# A typo in a scenario key is named with the closest known key.
+input_test("a scenario key typo gets a did-you-mean" 2
+           "unknown key 'witihn' in an expectation (did you mean 'within'?)"
+           scenario ${bad}/within_typo.yaml)
 
 set(outputs_check ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs_check.sh)
 foreach(case tournament-refuses-another-run tournament-interrupt-resumes merge-refuses-another-run
@@ -141,3 +159,23 @@ foreach(name push_contest_w50_w30 ball_along_wall_w30)
            ${PROJECT_SOURCE_DIR}/tests/data/firasim/contacts/${name}.csv)
   set_tests_properties("calibrate: contacts/${name}" PROPERTIES LABELS "calibrate")
 endforeach()
+
+# calibrate --fit --write-profile FILE: the fitted profile is a file with its own name.
+add_test(NAME "calibrate: --fit --write-profile writes a named profile that loads"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_profile_check.sh $<TARGET_FILE:vsss>)
+set_tests_properties("calibrate: --fit --write-profile writes a named profile that loads"
+                     PROPERTIES LABELS calibrate)
+
+# vsss --version in every output, and a report's "Reproduce with" command run as printed.
+add_test(NAME "app: version in every output; the report's reproduce command replays the games"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_check.sh $<TARGET_FILE:vsss>)
+set_tests_properties("app: version in every output; the report's reproduce command replays the games"
+                     PROPERTIES LABELS app)
+
+# Plugins: a game with a BT leaf and a policy from examples/plugin, loaded with --plugin.
+add_test(NAME "app: a game with a node and a policy from the example plugin"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin_check.sh $<TARGET_FILE:vsss>
+                 $<TARGET_FILE:vsss_example_plugin>)
+set_tests_properties("app: a game with a node and a policy from the example plugin"
+                     PROPERTIES LABELS app)
+add_dependencies(test_app vsss_example_plugin)

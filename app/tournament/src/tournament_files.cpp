@@ -14,6 +14,7 @@
 #include "vsss/app/policies.h"
 #include "vsss/app/text_file.h"
 #include "vsss/app/tournament.h"
+#include "vsss/app/version.h"
 
 namespace vsss::app {
 
@@ -142,6 +143,7 @@ void writeTournamentGames(const std::string& dir, const TournamentSettings& s, c
   std::filesystem::create_directories(out, ec);
   if (ec) throw EnvironmentError("cannot create " + dir + ": " + ec.message());
   const Json manifest = {{"format", kManifestFormat},
+                         {"vsss", std::string(buildVersion())},  // not checked on resume
                          {"settings", settingsJson(s)},
                          {"shard", {{"index", shard.index}, {"count", shard.count}}},
                          {"games_here", games.size()}};
