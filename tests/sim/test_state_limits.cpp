@@ -60,9 +60,13 @@ TEST_CASE("a world state is checked body by body") {
   CHECK(checkWorldState(s, FieldModel{}) ==
         "blue robot 1 turns at 1e+06 rad/s, more than the 200 rad/s possible");
   s = {};
+  // The encoders read the floor under a wheel: a pushed robot reads more than its motor gives.
   s.robot(Team::Yellow, 0).wheel_left = 80.0;
+  CHECK_FALSE(checkWorldState(s, FieldModel{}).has_value());
+  s.robot(Team::Yellow, 0).wheel_left = 800.0;
   CHECK(checkWorldState(s, FieldModel{}) ==
-        "yellow robot 0 has a wheel at 80 rad/s, beyond the motor's 50 rad/s");
+        "yellow robot 0 has a wheel reading 800 rad/s, beyond the 630 rad/s a body within the "
+        "speed limits can show");
   s = {};
   s.ball.position = {0.80, 0.0};  // inside the goal (0.75 .. 0.85 m): possible
   CHECK_FALSE(checkWorldState(s, FieldModel{}).has_value());

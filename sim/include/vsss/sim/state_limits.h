@@ -29,8 +29,6 @@ struct StateLimits {
   // m. How far outside the field's outline (walls and goals) a body's centre may be seen: Box2D
   // lets a body sink a little into a wall during a hard contact.
   static constexpr double kOutsideTolerance = 0.02;
-  // rad/s, relative to RobotModel::max_wheel_speed: wheel speeds are clamped to the motor limit.
-  static constexpr double kWheelSpeedFactor = 1.01;
 };
 
 // Each returns why the state is impossible, naming the body ("the ball", "blue robot 2"), or
