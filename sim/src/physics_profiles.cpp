@@ -63,6 +63,7 @@ std::vector<ConfigField> makeFields() {
       {"substeps", "1", 1, 100, false, true, VSSS_INT(substeps)},
       {"velocity_iterations", "1", 1, 100, false, true, VSSS_INT(velocity_iterations)},
       {"position_iterations", "1", 1, 100, false, true, VSSS_INT(position_iterations)},
+      {"body_order", "1", 0, 2, false, true, VSSS_INT(body_order)},
       {"gravity", "m/s^2", 0, 100, true, false, VSSS_REAL(gravity)},
       {"robot.size", "m", 0, 0.2, true, false, VSSS_REAL(robot.size)},
       {"robot.mass", "kg", 0, 100, true, false, VSSS_REAL(robot.mass)},

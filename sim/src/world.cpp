@@ -99,7 +99,9 @@ struct World::Impl {
   SimConfig config;
   FieldModel field;
   ContactTable contacts;
-  b2World b2{b2Vec2(0.0f, 0.0f)};
+  std::unique_ptr<b2World> b2;     // rebuilt by solveFirst()
+  Team solved_first = Team::Blue;  // whose robots Box2D created first
+  int full_placements = 0;         // placements of every robot since the start
   std::array<std::array<b2Body*, kRobotsPerTeam>, kTeams> robots{};
   b2Body* ball = nullptr;
   detail::RobotDynamics dynamics{};
@@ -115,14 +117,10 @@ struct World::Impl {
   std::size_t delayed_next = 0;
 
   Impl(const SimConfig& c, const FieldModel& f) : config(c), field(f), contacts(config) {
-    b2.SetContactListener(&contacts);
     const long latency_ticks = std::lround(config.robot.command_latency / config.dt);
     delayed.assign(static_cast<std::size_t>(std::max(0L, latency_ticks)), Commands{});
-    createWalls();
-    createBall();
-    for (int t = 0; t < kTeams; ++t) {
-      for (int i = 0; i < kRobotsPerTeam; ++i) robots[t][i] = createRobot();
-    }
+    solved_first = config.body_order == 2 ? Team::Yellow : Team::Blue;
+    createBodies();
     // Box2D computes mass and inertia from density and shape; read them back in SI.
     const b2Body* r = robots[0][0];
     dynamics = {r->GetMass(), r->GetInertia() / (kUnitsPerMetre * kUnitsPerMetre)};
@@ -132,7 +130,7 @@ struct World::Impl {
 
   void createWalls() {
     b2BodyDef def;
-    b2Body* walls = b2.CreateBody(&def);
+    b2Body* walls = b2->CreateBody(&def);
     std::vector<b2Vec2> loop;
     for (Vec2 p : field.boundary()) loop.push_back(toB2(p));
     // A clockwise loop: Box2D chains collide on their right side, which faces into the field.
@@ -150,7 +148,7 @@ struct World::Impl {
     def.type = b2_dynamicBody;
     def.bullet = true;         // continuous collision against robots as well as walls
     def.fixedRotation = true;  // its spin is modelled in ball_roll, not by Box2D
-    ball = b2.CreateBody(&def);
+    ball = b2->CreateBody(&def);
     b2CircleShape circle;
     circle.m_radius = static_cast<float>(config.ball.radius * kUnitsPerMetre);
     b2FixtureDef fixture;
@@ -165,7 +163,7 @@ struct World::Impl {
   b2Body* createRobot() {
     b2BodyDef def;
     def.type = b2_dynamicBody;
-    b2Body* body = b2.CreateBody(&def);
+    b2Body* body = b2->CreateBody(&def);
     // The polygon's skin adds b2_polygonRadius around it: shrink the core so the outside is exact.
     const double half = config.robot.size / 2 * kUnitsPerMetre - b2_polygonRadius;
     b2PolygonShape box;
@@ -184,6 +182,65 @@ struct World::Impl {
     mass.I = static_cast<float>(config.robot.mass * side * side / 6);
     body->SetMassData(&mass);
     return body;
+  }
+
+  // A new Box2D world holding the walls, the ball, then solved_first's robots and the other
+  // team's. Box2D solves bodies and contacts in an order set by creation
+  // (docs/SIM.md#solver-order).
+  void createBodies() {
+    b2 = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+    b2->SetContactListener(&contacts);
+    createWalls();
+    createBall();
+    for (Team t : {solved_first, other(solved_first)}) {
+      for (int i = 0; i < kRobotsPerTeam; ++i) robots[index(t)][i] = createRobot();
+    }
+  }
+
+  // What createBodies() cannot rebuild by itself: each dynamic body's pose, velocities and
+  // whether it is awake, in Box2D's own floats.
+  struct BodyState {
+    b2Vec2 position, velocity;
+    float angle = 0.0f, angular_velocity = 0.0f;
+    bool awake = true;
+  };
+  static BodyState saveBody(const b2Body* b) {
+    return {b->GetPosition(), b->GetLinearVelocity(), b->GetAngle(), b->GetAngularVelocity(),
+            b->IsAwake()};
+  }
+  static void restoreBody(b2Body* b, const BodyState& s) {
+    b->SetTransform(s.position, s.angle);
+    b->SetLinearVelocity(s.velocity);
+    b->SetAngularVelocity(s.angular_velocity);
+    b->SetAwake(s.awake);
+  }
+
+  // Recreates every body with `first`'s robots created first, each keeping its state bit for
+  // bit; Box2D's contact cache (warm starting) and sleep timers start afresh.
+  void solveFirst(Team first) {
+    const BodyState ball_state = saveBody(ball);
+    std::array<std::array<BodyState, kRobotsPerTeam>, kTeams> robot_states{};
+    for (int t = 0; t < kTeams; ++t) {
+      for (int i = 0; i < kRobotsPerTeam; ++i) robot_states[t][i] = saveBody(robots[t][i]);
+    }
+    solved_first = first;
+    createBodies();
+    restoreBody(ball, ball_state);
+    for (int t = 0; t < kTeams; ++t) {
+      for (int i = 0; i < kRobotsPerTeam; ++i) restoreBody(robots[t][i], robot_states[t][i]);
+    }
+  }
+
+  // Each placement of every robot (a restart) hands the first place to the other team, so that
+  // each team is solved first for every other stretch of play.
+  void alternateOrder(const Placement& p) {
+    for (const auto& team : p.robots) {
+      for (const auto& pose : team) {
+        if (!pose) return;
+      }
+    }
+    ++full_placements;
+    if (config.body_order == 0) solveFirst(full_placements % 2 == 0 ? Team::Blue : Team::Yellow);
   }
 
   void applyPlacement(const Placement& p) {
@@ -384,7 +441,7 @@ StepEvents World::step(const Commands& commands) {
     w.rollBall(h);
     // With every body asleep a Box2D step changes nothing (stoppages, idle teams): skip it.
     if (w.allAsleep()) continue;
-    w.b2.Step(static_cast<float>(h), w.config.velocity_iterations, w.config.position_iterations);
+    w.b2->Step(static_cast<float>(h), w.config.velocity_iterations, w.config.position_iterations);
     w.wallSpin();
   }
   ++w.state.tick;
@@ -491,6 +548,15 @@ void World::place(const Placement& p) {
   requirePossiblePlacement(p, impl_->field);  // the world's boundary: state_limits.h
   if (auto why = impl_->check(p)) throw PlacementError("impossible placement: " + *why);
   impl_->applyPlacement(p);
+  impl_->alternateOrder(p);
+  impl_->readState();
+}
+
+Team World::solvedFirst() const {
+  return impl_->solved_first;
+}
+void World::solveFirst(Team t) {
+  impl_->solveFirst(t);
   impl_->readState();
 }
 

@@ -93,7 +93,11 @@ struct SimConfig {
   int substeps = 2;             // physics steps per control tick (120 Hz), >= 1
   int velocity_iterations = 8;  // Box2D solver iterations per physics step, >= 1
   int position_iterations = 3;  // >= 1
-  double gravity = 9.81;        // m/s^2, for traction, friction and rolling resistance
+  // Which team's robots Box2D creates, and so solves, first (docs/SIM.md#solver-order): 0
+  // alternates it at every placement of all robots (each restart), 1 keeps blue first, 2 keeps
+  // yellow first (the last two only to measure the order's bias).
+  int body_order = 0;     // 0, 1 or 2
+  double gravity = 9.81;  // m/s^2, for traction, friction and rolling resistance
   RobotModel robot;
   BallModel ball;
   Restitution restitution;

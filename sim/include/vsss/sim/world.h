@@ -57,6 +57,13 @@ class World {
   // Teleports bodies; throws PlacementError with checkPlacement's reason if it cannot.
   void place(const Placement& p);
 
+  // The team whose robots Box2D created, and so solves, first. With config().body_order 0 it
+  // changes at every place() of all six robots: the first such placement puts yellow first.
+  Team solvedFirst() const;
+  // Recreates Box2D's bodies with `t`'s robots first; state() stays the same bit for bit, only
+  // the solver's contact cache starts afresh.
+  void solveFirst(Team t);
+
   void setRobotEnabled(Team t, int id, bool enabled);
   void setScore(const Score& s);
   void setLeftTeam(Team t);
