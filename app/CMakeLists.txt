@@ -6,6 +6,7 @@ vsss_library(vsss_app
     src/calibration.cpp
     src/calibration_fit.cpp
     src/cli.cpp
+    src/fairness.cpp
     src/frames.cpp
     src/html.cpp
     src/input.cpp
@@ -31,6 +32,7 @@ vsss_library(vsss_app
 add_library(vsss_commands STATIC
   src/cmd_bt.cpp
   src/cmd_calibrate.cpp
+  src/cmd_fairness.cpp
   src/cmd_match.cpp
   src/cmd_merge.cpp
   src/cmd_render.cpp

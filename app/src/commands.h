@@ -15,5 +15,6 @@ int runMerge(int argc, char** argv);
 int runServe(int argc, char** argv);
 int runPlay(int argc, char** argv);
 int runCalibrate(int argc, char** argv);
+int runFairness(int argc, char** argv);
 
 }  // namespace vsss::app

@@ -29,6 +29,8 @@ constexpr Subcommand kSubcommands[] = {
     {"play", "play one team as a FIRASim/VSSReferee client", vsss::app::runPlay},
     {"calibrate", "replay FIRASim traces in our world; compare figures, fit the physics",
      vsss::app::runCalibrate},
+    {"fairness", "play policies against themselves: does a colour or a side win?",
+     vsss::app::runFairness},
 };
 
 void printUsage(std::ostream& out) {

@@ -13,6 +13,7 @@ vsss_test(test_app LABEL app
     test_policies.cpp
     test_match_statistics.cpp
     test_calibrate.cpp
+    test_fairness.cpp
   LIBS vsss_commands nlohmann_json::nlohmann_json yaml-cpp)
 
 # The input contract (docs/INPUT.md) through the real binary: every case once hung, ran for days,
