@@ -1,6 +1,6 @@
 // bench_match: real-time factor of full 10-minute games (chaser vs chaser, BT vs FSM), where a
 // BT-vs-FSM game's ticks go (per-phase profile) and the cost of one coach tick for the BT and the
-// FSM coach, next to the world-only figure of bench_sim.
+// FSM coach, next to the world-only figure of bench_sim; the cost of alternating the solver order.
 // Usage: bench_match [games per pairing, default 3]
 //
 // The profile times 1 tick in kSampleStride of a real game through Match's TickProbe; the other
@@ -81,6 +81,32 @@ void benchGames(const char* blue, const char* yellow, int games) {
   }
   std::printf("  %-6s vs %-6s: %7.0fx real time, %5.2f us/tick, %.2f s per game (%d games)\n", blue,
               yellow, sim_s / wall, wall / static_cast<double>(ticks) * 1e6, wall / games, games);
+}
+
+// The cost of alternating the solver order (docs/SIM.md#solver-order): BT-vs-FSM games with
+// one team always first (body_order 1, the world before the change) and alternating (0, the
+// default), interleaved game by game, CPU time per tick. The games differ, so this compares
+// their mean cost per tick.
+void benchSolverOrder(int games) {
+  std::array<double, 2> cpu{};
+  std::array<std::int64_t, 2> ticks{};
+  for (int g = 0; g < games; ++g) {
+    for (int k = 0; k < 2; ++k) {
+      sim::MatchConfig c = gameConfig(100 + g);
+      c.sim.body_order = k == 0 ? 1 : 0;
+      sim::Match m(c, team("bt"), team("fsm"));
+      const double start = cpuSeconds();
+      const sim::MatchResult r = m.run();
+      cpu[k] += cpuSeconds() - start;
+      ticks[k] += r.ticks;
+    }
+  }
+  const double before = cpu[0] / static_cast<double>(ticks[0]) * 1e6;
+  const double after = cpu[1] / static_cast<double>(ticks[1]) * 1e6;
+  std::printf(
+      "solver order, bt vs fsm (%d games each, CPU us/tick): blue always first %.2f, "
+      "alternating %.2f (%+.1f %%)\n",
+      games, before, after, (after / before - 1.0) * 100.0);
 }
 
 // One coach's decide() cost on the observations of a real game (its roles evolve as in play).
@@ -351,6 +377,7 @@ int main(int argc, char** argv) {
   benchGames("chaser", "chaser", games);
   benchGames("bt", "fsm", games);
   profileGames(games);
+  benchSolverOrder(games);
 
   auto recorder = std::make_unique<Recorder>(team("bt"));
   Recorder& seen = *recorder;

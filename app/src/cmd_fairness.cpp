@@ -18,7 +18,7 @@ int runFairness(int argc, char** argv) {
     cxxopts::Options options("vsss fairness",
                              "Play each policy against itself and print, per colour and per "
                              "side, the mean difference between the teams with its 95 % "
-                             "interval (docs/TOURNAMENT.md#fairness)");
+                             "interval (docs/TOURNAMENT.md, Fairness)");
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const auto text = [] { return cxxopts::value<std::string>(); };
     options.add_options()("policies", "Comma-separated policies, each playing itself",

@@ -2,7 +2,7 @@
 // Is the world fair? One policy plays itself; whatever separates the two teams is then the
 // simulator's doing. For each game this takes the difference between the two teams of a split
 // (blue - yellow; the team defending -x - the team defending +x) and gives its mean over the
-// games with a 95 % Student t interval. docs/TOURNAMENT.md#fairness shows the table.
+// games with a 95 % Student t interval. docs/TOURNAMENT.md ("Fairness") shows the table.
 #include <optional>
 #include <string>
 #include <vector>
