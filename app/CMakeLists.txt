@@ -49,10 +49,10 @@ vsss_app_room(vsss_app_scenario scenario
   PUBLIC_LIBS vsss_app_teams vsss_app_report
   PRIVATE_LIBS yaml-cpp)
 
-# Tournaments: planning, playing, their files, statistics and reports; the statistics of one game
-# from any frames log (our recordings, FIRASim's frames.csv).
+# Tournaments: planning, playing, their files, statistics and reports; fairness (each policy
+# against itself); the statistics of one game from any frames log (ours, FIRASim's frames.csv).
 vsss_app_room(vsss_app_tournament tournament
-  SOURCES game_log.cpp game_stats.cpp stats.cpp tournament.cpp tournament_files.cpp
+  SOURCES fairness.cpp game_log.cpp game_stats.cpp stats.cpp tournament.cpp tournament_files.cpp
           tournament_log.cpp tournament_report.cpp tournament_summary.cpp
   PUBLIC_LIBS vsss_app_teams vsss_app_report
   PRIVATE_LIBS LibLZMA::LibLZMA Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
@@ -73,6 +73,7 @@ target_link_libraries(vsss_app INTERFACE vsss_app_io vsss_app_report vsss_app_te
 add_library(vsss_commands STATIC
   cli/cmd_bt.cpp
   cli/cmd_calibrate.cpp
+  cli/cmd_fairness.cpp
   cli/cmd_match.cpp
   cli/cmd_merge.cpp
   cli/cmd_render.cpp

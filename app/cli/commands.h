@@ -16,5 +16,6 @@ int runServe(int argc, char** argv);
 int runPlay(int argc, char** argv);
 int runCalibrate(int argc, char** argv);
 int runStats(int argc, char** argv);
+int runFairness(int argc, char** argv);
 
 }  // namespace vsss::app

@@ -31,6 +31,8 @@ constexpr Subcommand kSubcommands[] = {
     {"calibrate", "replay FIRASim traces in our world; compare figures, fit the physics",
      vsss::app::runCalibrate},
     {"stats", "game statistics of recordings or FIRASim frames logs", vsss::app::runStats},
+    {"fairness", "play policies against themselves: does a colour or a side win?",
+     vsss::app::runFairness},
 };
 
 void printUsage(std::ostream& out) {
