@@ -70,9 +70,6 @@ int runPlay(int argc, char** argv) {
     play.referee = net::parseEndpoint(args["referee"].as<std::string>(), "--referee");
     play.commands = net::parseEndpoint(args["commands"].as<std::string>(), "--commands");
     play.placements = net::parseEndpoint(args["placements"].as<std::string>(), "--placements");
-    for (const auto* e : {&play.vision, &play.referee}) {
-      net::checkReach(*e, play.reach, e == &play.vision ? "--vision" : "--referee");
-    }
 
     const std::string policy = args["policy"].as<std::string>();
     net::PlayClient client(play, makePolicy(policy), std::cerr);

@@ -47,3 +47,31 @@ else()
   message(WARNING "no python3 with google.protobuf (python3-protobuf): the Python example's "
                   "test is left out; scripts/install-deps.sh installs it")
 endif()
+
+# Listening endpoints obey the rules of destinations: nothing listens beyond 127.0.0.0/8 or joins
+# a multicast group unless its flag says so (exit 2 naming the flag, before any game).
+set(vsss_input_check ${PROJECT_SOURCE_DIR}/tests/app/cli_input_check.sh)
+function(listen_test name expected_err)
+  add_test(NAME "net: ${name}"
+           COMMAND sh ${vsss_input_check} $<TARGET_FILE:vsss> 2 ${expected_err} ${ARGN})
+  set_tests_properties("net: ${name}" PROPERTIES LABELS net)
+endfunction()
+listen_test("serve --commands 0.0.0.0 needs --other-hosts"
+            "--commands: listening on 0.0.0.0:45123 takes datagrams from every interface: pass --other-hosts"
+            serve --blue remote --yellow fsm --connect-timeout 1 --placements :45133
+            --commands 0.0.0.0:45123)
+listen_test("serve --placements on a multicast group needs --multicast"
+            "--placements: listening on 224.0.0.1:45124 joins a multicast group: pass --multicast"
+            serve --blue remote --yellow fsm --connect-timeout 1 --other-hosts
+            --commands :45134 --placements 224.0.0.1:45124)
+listen_test("serve --commands on another host's address needs --other-hosts"
+            "--commands: listening on 10.1.2.3:45125 is not on 127.0.0.0/8: pass --other-hosts"
+            serve --blue remote --yellow fsm --connect-timeout 1 --multicast
+            --placements :45135 --commands 10.1.2.3:45125)
+listen_test("play --vision 0.0.0.0 needs --other-hosts"
+            "--vision: listening on 0.0.0.0:45126 takes datagrams from every interface: pass --other-hosts"
+            play --team blue --policy fsm --idle-exit 1 --referee :45136 --vision 0.0.0.0:45126)
+listen_test("play --referee on a multicast group needs --multicast"
+            "--referee: listening on 224.5.23.2:45127 joins a multicast group: pass --multicast"
+            play --team blue --policy fsm --idle-exit 1 --vision :45137
+            --referee 224.5.23.2:45127)

@@ -62,4 +62,18 @@ void checkReach(const Endpoint& e, const Reach& reach, std::string_view what) {
                               " is not on 127.0.0.0/8: pass --other-hosts to leave this machine");
 }
 
+const Endpoint& checkListen(const Endpoint& local, const Reach& reach, std::string_view what) {
+  if (local.loopback()) return local;
+  if (local.multicast()) {
+    if (reach.multicast) return local;
+    throw std::invalid_argument(std::string(what) + ": listening on " + local.str() +
+                                " joins a multicast group: pass --multicast to join one");
+  }
+  if (reach.other_hosts) return local;
+  throw std::invalid_argument(
+      std::string(what) + ": listening on " + local.str() +
+      (local.ip == 0 ? " takes datagrams from every interface" : " is not on 127.0.0.0/8") +
+      ": pass --other-hosts to listen beyond this machine");
+}
+
 }  // namespace vsss::net

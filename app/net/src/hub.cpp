@@ -33,8 +33,10 @@ Hub::Hub(const ServeOptions& options, std::array<bool, sim::kTeams> remote,
     : options_(options),
       field_(field),
       log_(log),
-      commands_(UdpSocket::listen(options.commands, "--commands")),
-      placements_(UdpSocket::listen(options.placements, "--placements")),
+      commands_(UdpSocket::listen(checkListen(options.commands, options.reach, "--commands"),
+                                  "--commands")),
+      placements_(UdpSocket::listen(checkListen(options.placements, options.reach, "--placements"),
+                                    "--placements")),
       out_(UdpSocket::sender(options.reach.other_hosts || options.reach.multicast)) {
   for (sim::Team t : {sim::Team::Blue, sim::Team::Yellow}) {
     links_[index(t)].remote = remote[index(t)];

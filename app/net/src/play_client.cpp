@@ -32,8 +32,10 @@ PlayClient::PlayClient(const PlayOptions& options, std::unique_ptr<sim::TeamPoli
     : options_(options),
       policy_(std::move(policy)),
       log_(log),
-      vision_(UdpSocket::listen(options.vision, "--vision")),
-      referee_(UdpSocket::listen(options.referee, "--referee")),
+      vision_(
+          UdpSocket::listen(checkListen(options.vision, options.reach, "--vision"), "--vision")),
+      referee_(
+          UdpSocket::listen(checkListen(options.referee, options.reach, "--referee"), "--referee")),
       out_(UdpSocket::sender(options.reach.other_hosts || options.reach.multicast)) {
   checkReach(options.commands, options.reach, "--commands");
   checkReach(options.placements, options.reach, "--placements");

@@ -30,4 +30,8 @@ Endpoint parseEndpoint(std::string_view text, std::string_view what);
 // Throws std::invalid_argument naming `what` unless `reach` allows sending to `e`.
 void checkReach(const Endpoint& e, const Reach& reach, std::string_view what);
 
+// The same rule for listening on `local`: a multicast group needs --multicast, and any address
+// outside 127.0.0.0/8 (0.0.0.0 is every interface) needs --other-hosts. Returns `local`.
+const Endpoint& checkListen(const Endpoint& local, const Reach& reach, std::string_view what);
+
 }  // namespace vsss::net
