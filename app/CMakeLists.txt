@@ -39,6 +39,7 @@ add_library(vsss_commands STATIC
   src/cmd_sim.cpp
   src/cmd_tournament.cpp
   src/cmd_serve.cpp
+  src/cmd_referee.cpp
   src/cmd_play.cpp
   src/game_flags.cpp)
 target_include_directories(vsss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

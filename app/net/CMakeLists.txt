@@ -51,5 +51,6 @@ vsss_library(vsss_net
     src/wire.cpp
     src/hub.cpp
     src/play_client.cpp
+    src/league_referee.cpp
   PUBLIC_LIBS vsss_sim vsss_net_proto
   PRIVATE_LIBS Threads::Threads)

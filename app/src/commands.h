@@ -14,6 +14,7 @@ int runTournament(int argc, char** argv);
 int runMerge(int argc, char** argv);
 int runServe(int argc, char** argv);
 int runPlay(int argc, char** argv);
+int runReferee(int argc, char** argv);
 int runCalibrate(int argc, char** argv);
 
 }  // namespace vsss::app

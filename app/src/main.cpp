@@ -27,6 +27,8 @@ constexpr Subcommand kSubcommands[] = {
     {"serve", "serve a game over the league's protocols (FIRASim, VSSReferee)",
      vsss::app::runServe},
     {"play", "play one team as a FIRASim/VSSReferee client", vsss::app::runPlay},
+    {"referee", "referee a FIRASim game with our automatic referee (as VSSReferee)",
+     vsss::app::runReferee},
     {"calibrate", "replay FIRASim traces in our world; compare figures, fit the physics",
      vsss::app::runCalibrate},
 };

@@ -75,3 +75,9 @@ listen_test("play --referee on a multicast group needs --multicast"
             "--referee: listening on 224.5.23.2:45127 joins a multicast group: pass --multicast"
             play --team blue --policy fsm --idle-exit 1 --vision :45137
             --referee 224.5.23.2:45127)
+
+# vsss referee as VSSReferee: serve (FIRASim's stand-in, real time) + referee + two play clients.
+add_test(NAME "net: vsss referee referees a served league game by vsss match's rules"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/referee_game.sh $<TARGET_FILE:vsss> 1 20)
+set_tests_properties("net: vsss referee referees a served league game by vsss match's rules"
+                     PROPERTIES LABELS net TIMEOUT 200)

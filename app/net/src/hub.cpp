@@ -24,8 +24,6 @@ const char* name(sim::Team t) {
   return t == sim::Team::Blue ? "blue" : "yellow";
 }
 
-constexpr double kRadPerDeg = sim::kPi / 180.0;
-
 }  // namespace
 
 Hub::Hub(const ServeOptions& options, std::array<bool, sim::kTeams> remote,
@@ -397,25 +395,11 @@ std::optional<sim::TeamPlacement> Hub::placement(sim::Team t, const sim::Restart
 
 std::optional<sim::TeamPlacement> Hub::ownPlacement(sim::Team t, const WirePlacement& p,
                                                     const sim::RestartView& restart) {
-  if (p.robots.empty()) return std::nullopt;  // the team asks for the referee's default
-  const sim::TeamFrame frame(t, leftTeam());
-  sim::TeamPlacement own = sim::defaultPlacement(restart, field_);  // for robots not named
-  std::array<bool, sim::kRobotsPerTeam> named{};
-  for (const WirePlacedRobot& r : p.robots) {
-    const bool values = finite(r.position.x) && finite(r.position.y) && finite(r.degrees) &&
-                        (!r.radians || finite(*r.radians));
-    if (r.id >= sim::kRobotsPerTeam || named[r.id] || !values) {
-      drop(std::string("a placement from the ") + name(t) + " team: robot " + std::to_string(r.id) +
-               " is unknown, named twice or not finite",
-           counters_.bad_placement);
-      return std::nullopt;
-    }
-    named[r.id] = true;
-    double world = sim::wrapAngle(r.degrees * kRadPerDeg);
-    // The tag's unrounded radians, when they say the same as the degrees.
-    if (r.radians && std::fabs(sim::wrapAngle(*r.radians - world)) < 1e-6) world = *r.radians;
-    const auto h = headingPreimage(frame, world);
-    own[r.id] = {frame.point(r.position), h ? *h : frame.heading(world)};
+  std::string error;
+  auto own = net::ownPlacement(p, t, leftTeam(), restart, field_, &error);
+  if (!error.empty()) {
+    drop(std::string("a placement from the ") + name(t) + " team: " + error,
+         counters_.bad_placement);
   }
   return own;
 }

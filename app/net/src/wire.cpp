@@ -464,4 +464,29 @@ std::optional<WirePlacement> decodePlacement(const std::string& bytes) {
   return p;
 }
 
+std::optional<sim::TeamPlacement> ownPlacement(const WirePlacement& p, sim::Team team,
+                                               sim::Team left_team, const sim::RestartView& restart,
+                                               const sim::FieldModel& field, std::string* error) {
+  if (p.robots.empty()) return std::nullopt;  // the team asks for the referee's default
+  const sim::TeamFrame frame(team, left_team);
+  sim::TeamPlacement own = sim::defaultPlacement(restart, field);  // for robots not named
+  std::array<bool, sim::kRobotsPerTeam> named{};
+  for (const WirePlacedRobot& r : p.robots) {
+    const bool values = std::isfinite(r.position.x) && std::isfinite(r.position.y) &&
+                        std::isfinite(r.degrees) && (!r.radians || std::isfinite(*r.radians));
+    if (r.id >= sim::kRobotsPerTeam || named[r.id] || !values) {
+      if (error)
+        *error = "robot " + std::to_string(r.id) + " is unknown, named twice or not finite";
+      return std::nullopt;
+    }
+    named[r.id] = true;
+    double world = sim::wrapAngle(r.degrees * sim::kPi / 180.0);
+    // The tag's unrounded radians, when they say the same as the degrees.
+    if (r.radians && std::fabs(sim::wrapAngle(*r.radians - world)) < 1e-6) world = *r.radians;
+    const auto h = headingPreimage(frame, world);
+    own[r.id] = {frame.point(r.position), h ? *h : frame.heading(world)};
+  }
+  return own;
+}
+
 }  // namespace vsss::net

@@ -139,6 +139,12 @@ struct WirePlacement {
 WirePlacement placementOf(const sim::TeamPlacement& own, sim::Team team, sim::Team left_team,
                           std::optional<std::uint32_t> answers_index);
 std::string encodePlacement(const WirePlacement& p);
+// A placement message as `team`'s own-frame proposal for `restart`: robots it does not name get
+// the referee's default; nullopt when it names none (the team asks for the default) or when a
+// robot is unknown, named twice or not finite (then `error` says which).
+std::optional<sim::TeamPlacement> ownPlacement(const WirePlacement& p, sim::Team team,
+                                               sim::Team left_team, const sim::RestartView& restart,
+                                               const sim::FieldModel& field, std::string* error);
 std::optional<WirePlacement> decodePlacement(const std::string& bytes);
 
 }  // namespace vsss::net
