@@ -2,7 +2,7 @@
 # its own free ports, so ctest -j2 runs do not collide.
 vsss_test(test_net LABEL net
   SOURCES test_wire.cpp test_hub.cpp test_play_client.cpp test_league_replay.cpp
-          test_serve_links.cpp
+          test_serve_links.cpp test_league_referee.cpp
   LIBS vsss_net vsss_app Threads::Threads)
 
 # vsss serve + vsss play over loopback == vsss match, bit for bit (short games).
