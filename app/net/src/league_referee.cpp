@@ -44,8 +44,7 @@ void LeagueReferee::note(const std::string& text) {
 bool LeagueReferee::run() {
   double last_frame_wall = wallNow();
   while (!referee_.finished()) {
-    const auto ready = waitReadable({&vision_, &placements_}, 0.1);
-    (void)ready;
+    waitReadable({&vision_, &placements_}, 0.1);
     Endpoint from;
     while (auto d = placements_.receive(&from)) takePlacement(*d);
     bool framed = false;
