@@ -84,6 +84,7 @@ add_library(vsss_commands STATIC
   cli/cmd_tournament.cpp
   cli/cmd_serve.cpp
   cli/cmd_play.cpp
+  cli/cmd_referee.cpp
   cli/game_flags.cpp)
 target_include_directories(vsss_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(vsss_commands PUBLIC vsss_app PRIVATE vsss_net)

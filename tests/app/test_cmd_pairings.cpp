@@ -26,7 +26,13 @@ int tournament(std::vector<std::string> args) {
 }
 
 std::string tree(const std::string& name) {
-  return std::string(VSSS_SOURCE_DIR) + "/strategy/trees/ablations/" + name + ".xml";
+  // Appended step by step: GCC 12 at -O3 reports a false -Warray-bounds for the chained
+  // operator+ here (GCC bug 105329's family).
+  std::string path = VSSS_SOURCE_DIR;
+  path += "/strategy/trees/ablations/";
+  path += name;
+  path += ".xml";
+  return path;
 }
 
 std::vector<Json> lines(const fs::path& file) {
