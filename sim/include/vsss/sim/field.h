@@ -1,5 +1,5 @@
 #pragma once
-// The constant geometry of an IEEE VSSS 3v3 field (../shared/VSSS.md). Origin at the centre, x
+// The constant geometry of an IEEE VSSS 3v3 field (docs/SOURCES.md). Origin at the centre, x
 // along the length. "Left" is the -x half and its goal, "Right" the +x half.
 #include <cstdint>
 #include <string_view>

@@ -1,6 +1,6 @@
 #pragma once
 // Where bodies go for each restart: the ball's spot, VSSReferee's default placement of each team
-// (../shared/VSSS.md), and the constraints a team's own proposal must meet. docs/REFEREE.md
+// (docs/SOURCES.md), and the constraints a team's own proposal must meet. docs/REFEREE.md
 // lists the constraints; the ones VSSReferee leaves open are this project's reading of the rules.
 #include <array>
 #include <optional>

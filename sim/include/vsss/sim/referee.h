@@ -1,5 +1,5 @@
 #pragma once
-// The automatic referee: VSSReferee's checks (../shared/VSSS.md) and the command cycle
+// The automatic referee: VSSReferee's checks (docs/SOURCES.md) and the command cycle
 // foul -> placements -> STOP -> GAME_ON, all in simulated time. It knows nothing of strategy:
 // teams appear only as proposed placements. docs/REFEREE.md describes every rule.
 #include <array>

@@ -15,7 +15,7 @@
 namespace vsss::sim {
 
 struct StateLimits {
-  // m/s. VSSS robots top out at 1.2-2 m/s (/work/shared/VSSS.md); a ball hit by one leaves at
+  // m/s. VSSS robots top out at 1.2-2 m/s (docs/SOURCES.md); a ball hit by one leaves at
   // about twice the robot's speed (restitution 0.3), so 10 m/s is far beyond any real kick.
   static constexpr double kMaxBallSpeed = 10.0;
   // m/s. Our robots' top speed is 50 rad/s x 0.026 m = 1.3 m/s (sim_config.h); 5 m/s leaves room

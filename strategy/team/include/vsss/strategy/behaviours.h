@@ -31,7 +31,7 @@ struct BehaviourParams {
   double area_guard = 0.14;         // m from an area edge where field robots stop heading in
   // Deceleration the behaviours plan stops with, m/s^2: well inside what the wheels can do
   // (about 6.5 m/s^2 in the legacy world; FIRASim's robots brake at about 7 m/s^2 though they
-  // accelerate at only 1.25, ../shared/fidelity), to cover the motor's lag.
+  // accelerate at only 1.25, docs/SIM.md), to cover the motor's lag.
   double brake = 2.0;
   double area_wait = 0.12;        // m in front of our area where field robots wait while the
                                   // ball is the keeper's

@@ -1,5 +1,5 @@
 #pragma once
-// Univector field navigation (Lim et al., IFAC 2008; parameters in ../shared/VSSS.md): a heading
+// Univector field navigation (Lim et al., IFAC 2008; parameters in docs/SOURCES.md): a heading
 // for every point that brings a robot to a target arriving along a chosen direction, bent away
 // from obstacles. All in metres and radians, in the team's own frame.
 #include <span>
