@@ -19,6 +19,12 @@ function(vsss_test_flags target)
                                                VSSS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${target} PRIVATE -Winvalid-pch)
   vsss_target_defaults(${target})
+  # GCC 12 at -O3 reports std::string's inlined copies in string concatenations of test literals
+  # as out of bounds (false positives: GCC bugs 105329 and 105651); the sanitizer build checks
+  # the real bounds of the same code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+  endif()
   # ccache caches a file compiled with a precompiled header only with this sloppiness.
   if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
     set_property(TARGET ${target} PROPERTY CXX_COMPILER_LAUNCHER
