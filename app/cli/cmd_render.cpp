@@ -158,7 +158,7 @@ int runRender(int argc, char** argv) {
     OutputDir dir(out, "--out", kFrameFiles, args.count("force") > 0);
     FrameWindow w = writeFrameWindow(rec, first, last, dir.staging(), o);
     dir.commit();
-    if (!video.empty()) {
+    if (!video.empty() && !w.video_skipped) {
       std::error_code ec;
       std::filesystem::rename(video_tmp, video, ec);
       if (ec)
@@ -176,7 +176,7 @@ int runRender(int argc, char** argv) {
       std::fprintf(stderr,
                    "warning: --video %s: ffmpeg is not installed (apt-get install ffmpeg), so no "
                    "video; the frames and contact sheet are the window\n",
-                   o.video.c_str());
+                   video.c_str());
     } else if (!o.video.empty()) {
       std::printf("video %s\n", o.video.c_str());
     }

@@ -232,15 +232,20 @@ render-video-refuses-and-stages)
     2>"$tmp/err"
   [ $? -eq 2 ] || fail "--video onto the recording must exit 2"
   cmp -s "$tmp/g.rec" "$tmp/g.copy" || fail "the recording was overwritten"
-  echo keep >"$tmp/v.png"
-  "$vsss" render "$tmp/g.rec" --to 0.1 --size 64x64 --out "$tmp/f" --video "$tmp/v.png" \
+  echo keep >"$tmp/v.mp4"
+  "$vsss" render "$tmp/g.rec" --to 0.1 --size 64x64 --out "$tmp/f" --video "$tmp/v.mp4" \
     2>"$tmp/err"
   [ $? -eq 2 ] || fail "--video onto an existing file without --force must exit 2"
   grep -q "already exists; give --force" "$tmp/err" || fail "$(cat "$tmp/err")"
-  [ "$(cat "$tmp/v.png")" = keep ] || fail "the existing file was replaced"
-  "$vsss" render "$tmp/g.rec" --to 0.1 --size 64x64 --out "$tmp/f2" --video "$tmp/v.png" \
-    --force >/dev/null || fail "--force"
-  [ "$(cat "$tmp/v.png")" = keep ] && fail "--force did not replace the video"
+  [ "$(cat "$tmp/v.mp4")" = keep ] || fail "the existing file was replaced"
+  "$vsss" render "$tmp/g.rec" --to 0.1 --size 64x64 --out "$tmp/f2" --video "$tmp/v.mp4" \
+    --force >/dev/null 2>"$tmp/err" || fail "--force: $(cat "$tmp/err")"
+  if command -v ffmpeg >/dev/null; then
+    [ "$(cat "$tmp/v.mp4")" = keep ] && fail "--force did not replace the video"
+  else  # no ffmpeg: the frames are the window, the file is left as it was, and the user is told
+    grep -q "ffmpeg is not installed" "$tmp/err" || fail "no warning: $(cat "$tmp/err")"
+    [ -f "$tmp/f2/contact_sheet.png" ] || fail "no frames without ffmpeg"
+  fi
   [ -z "$(find "$tmp" -name '.partial-*')" ] || fail "a staged video was left behind"
   ;;
 bt-tree-inputs-bounded)
