@@ -80,14 +80,15 @@ std::optional<std::string> checkRobotState(const RobotState& robot, const FieldM
   // The wheels are what the encoders read: the floor speed under each wheel, so a robot pushed by
   // another reads more than its motor gives. Their bound is what a body within the speed limits
   // above can show: (kMaxRobotSpeed + kMaxAngularSpeed x track / 2) / wheel radius.
-  const double wheel_limit = (StateLimits::kMaxRobotSpeed +
-                              StateLimits::kMaxAngularSpeed * config.robot.wheel_track / 2) /
-                             config.robot.wheel_radius;
+  const double wheel_limit =
+      (StateLimits::kMaxRobotSpeed + StateLimits::kMaxAngularSpeed * config.robot.wheel_track / 2) /
+      config.robot.wheel_radius;
   for (double w : {robot.wheel_left, robot.wheel_right}) {
     if (!std::isfinite(w) || std::fabs(w) > wheel_limit) {
-      return std::string(body) + text(" has a wheel reading %.3g rad/s, beyond the %.3g rad/s a "
-                                      "body within the speed limits can show",
-                                      w, wheel_limit);
+      return std::string(body) + text(
+                                     " has a wheel reading %.3g rad/s, beyond the %.3g rad/s a "
+                                     "body within the speed limits can show",
+                                     w, wheel_limit);
     }
   }
   return std::nullopt;
