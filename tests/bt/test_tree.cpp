@@ -66,6 +66,14 @@ TEST_CASE("activePath names the chain of nodes the last tick went through") {
   REQUIRE(tree.activeNodes().size() == 3);
 }
 
+TEST_CASE("activePath tells anonymous siblings of one type apart by their index") {
+  Factory f = withMocks({{"Cond", "F"}, {"Act", "S"}});
+  Tree tree = f.createTreeFromText(
+      wrap("<Fallback><Sequence><Cond/><Act/></Sequence><Sequence><Act/></Sequence></Fallback>"));
+  tree.tick();
+  CHECK(tree.activePath() == "Fallback > Sequence[1] > Act: SUCCESS");
+}
+
 TEST_CASE("halt stops the running nodes and leaves every node IDLE") {
   int halts = 0;
   Factory f = withMocks({{"A", "S"}});

@@ -169,11 +169,23 @@ std::vector<const TreeNode*> Tree::activeNodes() const {
   return out;
 }
 
+namespace {
+
+// A named node by its name; an anonymous one by the last step of its path (its type, and its index
+// among siblings of the same type), so that two anonymous Sequences of one Fallback differ.
+std::string pathLabel(const TreeNode& n) {
+  if (n.name() != n.id()) return n.name();
+  const std::string& path = n.path();
+  return path.substr(path.rfind('/') + 1);
+}
+
+}  // namespace
+
 std::string Tree::activePath() const {
   const auto chain = activeNodes();
   if (chain.empty()) return {};
   std::string out;
-  for (const TreeNode* n : chain) out += (out.empty() ? "" : " > ") + n->name();
+  for (const TreeNode* n : chain) out += (out.empty() ? "" : " > ") + pathLabel(*n);
   out += ": ";
   out += toString(chain.back()->lastResult());
   return out;
