@@ -79,6 +79,7 @@ void writeReplays(const std::filesystem::path& dir, const std::vector<Trace>& tr
   }
   OwnFiles names;
   for (const Trace& tr : traces) names.push_back(tr.name + ".csv");
+  const OutputLock lock(dir, "--write-replays");  // one run at a time
   OutputDir out(dir, "--write-replays", names, false);
   for (const Trace& tr : traces) {
     writeTextFile(out.staging() / (tr.name + ".csv"), replayCsv(replayTrace(tr, physics)));

@@ -155,6 +155,7 @@ int runRender(int argc, char** argv) {
         if (!p.empty()) std::filesystem::remove(p, ec);
       }
     } video_guard{video_tmp};
+    const OutputLock lock(out, "--out");  // a second run into --out is refused until this ends
     OutputDir dir(out, "--out", kFrameFiles, args.count("force") > 0);
     FrameWindow w = writeFrameWindow(rec, first, last, dir.staging(), o);
     dir.commit();

@@ -43,6 +43,7 @@ int runReplay(int argc, char** argv) {
     const double to = args.count("to") ? flagNumber(args, "to", window) : s.time_limit;
     if (!(to >= from)) throw UsageError("need --from <= --to");
     const int every = static_cast<int>(flagWhole(args, "every", 1, 100000, "ticks"));
+    const OutputLock lock(args["out"].as<std::string>(), "--out");  // one run at a time
     OutputDir out(args["out"].as<std::string>(), "--out", kFrameFiles, args.count("force") > 0);
 
     RunOptions run;

@@ -139,7 +139,8 @@ foreach(case tournament-refuses-another-run tournament-interrupt-resumes merge-r
              render-refuses-and-force-clears record-checked-before-the-game reports-stay-inside
              tournament-kill9-keeps-finished-games tournament-repeated-signal tournament-locks-out
              tournament-extends-and-reruns tournament-damaged-run tournament-reads-inputs-once
-             merge-refuses-other-physics bt-tree-inputs-bounded render-video-refuses-and-stages)
+             merge-refuses-other-physics bt-tree-inputs-bounded render-video-refuses-and-stages
+             frames-lock-out)
   add_test(NAME "app: outputs ${case}" COMMAND sh ${outputs_check} $<TARGET_FILE:vsss> ${case})
   set_tests_properties("app: outputs ${case}" PROPERTIES LABELS app)
 endforeach()

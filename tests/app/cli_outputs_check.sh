@@ -248,6 +248,30 @@ render-video-refuses-and-stages)
   fi
   [ -z "$(find "$tmp" -name '.partial-*')" ] || fail "a staged video was left behind"
   ;;
+frames-lock-out)
+  # render, replay and calibrate --write-replays refuse an --out that another run holds.
+  timeout 120 "$vsss" match --blue chaser --yellow idle --duration 2 --record "$tmp/g.rec" \
+    >/dev/null || fail "match"
+  mkdir -p "$tmp/f" "$tmp/r"
+  # Another run holds the lock: a process whose open file keeps the flock while it lives.
+  (exec 9>"$tmp/f/.vsss-lock" && flock 9 && exec sleep 20) &
+  holder=$!
+  sleep 0.5
+  "$vsss" render "$tmp/g.rec" --to 0.1 --size 64x64 --out "$tmp/f" 2>"$tmp/err"
+  [ $? -eq 2 ] || fail "render into a held --out must exit 2"
+  grep -q "is being written by another vsss run" "$tmp/err" || fail "$(cat "$tmp/err")"
+  "$vsss" replay scenarios/bt/penalty_for.yaml --to 0.1 --out "$tmp/f" 2>"$tmp/err"
+  [ $? -eq 2 ] || fail "replay into a held --out must exit 2"
+  "$vsss" calibrate --write-replays "$tmp/f" tests/data/firasim/ball_roll_v0.5.csv \
+    >/dev/null 2>"$tmp/err"
+  [ $? -eq 2 ] || fail "calibrate --write-replays into a held folder must exit 2"
+  grep -q "is being written by another vsss run" "$tmp/err" || fail "$(cat "$tmp/err")"
+  kill "$holder" 2>/dev/null
+  wait "$holder" 2>/dev/null
+  "$vsss" render "$tmp/g.rec" --to 0.1 --size 64x64 --out "$tmp/f" >/dev/null ||
+    fail "render once the lock is free"
+  [ -e "$tmp/f/.vsss-lock" ] && fail "the lock file was left behind"
+  ;;
 bt-tree-inputs-bounded)
   mkfifo "$tmp/fifo.xml"
   timeout 20 "$vsss" tournament --blue "bt:$tmp/fifo.xml" --yellow fsm --out "$tmp/t" 2>"$tmp/err"
