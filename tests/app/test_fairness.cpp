@@ -93,7 +93,8 @@ TEST_CASE("side goals count for the end the scorer defended in that half") {
                 G{Team::Yellow, Half::Second, 3.0, 9200, true},           // annulled
                 G{Team::Blue, Half::OvertimeFirst, 1.0, 20000, false}}),  // overtime: left out
       selfGame(1, Team::Yellow, {0, 1}, {G{Team::Yellow, Half::First, 5.0, 300, false}})};
-  const FairnessRow& side = find(fairnessTable("fsm", games), FairnessSplit::Side, "goals");
+  const FairnessTable table = fairnessTable("fsm", games);  // kept: find returns a row of it
+  const FairnessRow& side = find(table, FairnessSplit::Side, "goals");
   CHECK(side.first == Approx(1.5));   // from -x: 2 in game 0 (blue, then yellow), 1 in game 1
   CHECK(side.second == Approx(0.5));  // from +x: 1 in game 0, 0 in game 1
   CHECK(side.difference->mean == Approx(1.0));
