@@ -8,6 +8,7 @@
 #include "vsss/app/fairness.h"
 #include "vsss/app/input.h"
 #include "vsss/app/physics.h"
+#include "vsss/app/plugin.h"
 #include "vsss/app/policies.h"
 #include "vsss/app/tournament.h"
 
@@ -32,8 +33,10 @@ int runFairness(int argc, char** argv) {
         "Instead of playing: comma-separated directories of `vsss tournament` runs of a policy "
         "against itself (an interrupted run counts the games it finished)",
         text());
+    addPluginOption(options);
     cxxopts::ParseResult args;
     if (parseOrHelp(options, argc, argv, args)) return kExitOk;
+    loadPlugins(args);
 
     std::vector<FairnessTable> tables;
     if (args.count("from")) {

@@ -438,15 +438,15 @@ struct World::Impl {
     }
   }
 
-  // After a tick: every body finite, inside the field and within state_limits.h.
+  // After a tick: every body finite, inside the field and within state_limits.h. Every tick:
+  // the robot's name is built only for the message of a state that fails.
   void requirePossibleState() const {
     if (auto why = checkBallState(state.ball, field)) impossible(*why, "ball.");
     for (Team t : {Team::Blue, Team::Yellow}) {
       for (int i = 0; i < kRobotsPerTeam; ++i) {
-        RobotState r = state.robot(t, i);
-        r.wheel_left = r.wheel_right = 0.0;  // encoders read pushes too: only the body counts
-        if (auto why = checkRobotState(r, field, config, robotName(t, i)))
-          impossible(*why, "robot.");
+        if (checkRobotState(state.robot(t, i), field, config, {})) {
+          impossible(*checkRobotState(state.robot(t, i), field, config, robotName(t, i)), "robot.");
+        }
       }
     }
   }

@@ -44,7 +44,8 @@ bool tileDiffers(const sim::Snapshot& a, const sim::Snapshot& b) {
     for (int id = 0; id < sim::kRobotsPerTeam; ++id) {
       const auto& p = a.world.robots[t][id].pose;
       const auto& q = b.world.robots[t][id].pose;
-      if (distance(p.position, q.position) > kSheetMove || std::abs(p.heading - q.heading) > 0.1) {
+      if (distance(p.position, q.position) > kSheetMove ||
+          std::abs(sim::wrapAngle(p.heading - q.heading)) > 0.1) {
         return true;
       }
     }

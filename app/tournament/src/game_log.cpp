@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "vsss/app/input.h"
 #include "vsss/sim/recording.h"
 
 namespace vsss::app {
@@ -22,15 +23,10 @@ bool endsWith(std::string_view s, std::string_view tail) {
   return s.size() >= tail.size() && s.substr(s.size() - tail.size()) == tail;
 }
 
+// A game log through the bounded reader (docs/INPUT.md): a recording or frames file, at most
+// kMaxRecordingBytes.
 std::string readBytes(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw std::invalid_argument(path + ": not a regular file (or missing)");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw std::invalid_argument(path + ": cannot read");
-  return bytes;
+  return readInputFile(path, kMaxRecordingBytes);
 }
 
 // The whole of an .xz file, decompressed by liblzma.
